@@ -17,6 +17,37 @@ namespace {
 // Residuals of one evaluation, one record per (manoeuvre, channel), normalised by the channel's recorded RMS.
 using Records = std::vector<std::vector<double>>;
 
+// Successive parabolic interpolation on a smooth 1-D function: `iterations` times, the vertex of the parabola
+// through the best three points sampled so far (pts, extended here), kept within [lo, hi] and within `reach` of
+// those three. A concave or degenerate fit steps to the midpoint of the best two instead. A point closer than
+// `min_sep` to one already sampled is not evaluated again.
+template <class F>
+void refine_parabolic(std::vector<std::pair<double, double>>& pts, F&& f, double lo, double hi, double reach,
+                      double min_sep, int iterations) {
+  auto sample = [&](double x) {
+    x = std::clamp(x, lo, hi);
+    for (const auto& [xs, ys] : pts)
+      if (std::abs(xs - x) < min_sep) return;
+    pts.push_back({x, f(x)});
+  };
+  for (int it = 0; it < iterations && pts.size() >= 3; ++it) {
+    std::sort(pts.begin(), pts.end(), [](auto& p, auto& q) { return p.second < q.second; });
+    const auto [x0, f0] = pts[0];
+    const auto [x1, f1] = pts[1];
+    const auto [x2, f2] = pts[2];
+    const double num = (x1 - x0) * (x1 - x0) * (f1 - f2) - (x1 - x2) * (x1 - x2) * (f1 - f0);
+    const double den = (x1 - x0) * (f1 - f2) - (x1 - x2) * (f1 - f0);
+    // Curvature of the parabola through the three points: the vertex is a minimum only when it is positive.
+    const double curv = ((f2 - f0) / (x2 - x0) - (f1 - f0) / (x1 - x0)) / (x2 - x1);
+    double xv = 0.5 * (x0 + x1);
+    if (std::abs(den) > 1e-15 && curv > 0) xv = x1 - 0.5 * num / den;
+    const double a = std::min({x0, x1, x2}) - reach, b = std::max({x0, x1, x2}) + reach;
+    sample(std::isfinite(xv) ? std::clamp(xv, a, b) : x0);
+  }
+}
+
+constexpr int kParabolicSteps = 3;  // candidate parameter refinement after its grid
+
 struct Evaluator {
   const std::vector<Manoeuvre>& ms;
   const FidelityOptions& opt;
@@ -106,28 +137,17 @@ struct Evaluator {
       }
     }
     // Successive parabolic interpolation (the likelihood is smooth in the delay near its minimum): 3 points
-    // about the centre, then twice the vertex of the parabola through the best three points so far.
+    // about the centre, then the vertex of the parabola through the best three points so far, twice on the first
+    // call and once about a given centre (a candidate's delay stays within a few ms of the baseline's; each
+    // step is a set of replays).
     std::vector<std::pair<double, double>> pts;
-    auto g = [&](double d) {
-      d = std::clamp(d, 0.0, opt.max_delay_s);
-      for (const auto& [x, y] : pts)
-        if (std::abs(x - d) < 5e-4) return;
-      pts.push_back({d, f(d)});
-    };
     const double h = d_centre < 0 ? 0.0125 : 0.01;
-    g(centre - h), g(centre), g(centre + h);
-    for (int it = 0; it < 2 && pts.size() >= 3; ++it) {
-      std::sort(pts.begin(), pts.end(), [](auto& p, auto& q) { return p.second < q.second; });
-      const auto [x0, f0] = pts[0];
-      const auto [x1, f1] = pts[1];
-      const auto [x2, f2] = pts[2];
-      const double den = (x1 - x0) * (f1 - f2) - (x1 - x2) * (f1 - f0);
-      double xv = x0;
-      if (std::abs(den) > 1e-15)
-        xv = x1 - 0.5 * ((x1 - x0) * (x1 - x0) * (f1 - f2) - (x1 - x2) * (x1 - x2) * (f1 - f0)) / den;
-      const double lo = std::min({x0, x1, x2}) - h, hi = std::max({x0, x1, x2}) + h;
-      g(std::isfinite(xv) ? std::clamp(xv, lo, hi) : x0);
+    for (double d : {centre - h, centre, centre + h}) {
+      d = std::clamp(d, 0.0, opt.max_delay_s);
+      if (std::none_of(pts.begin(), pts.end(), [&](auto& p) { return std::abs(p.first - d) < 5e-4; }))
+        pts.push_back({d, f(d)});
     }
+    refine_parabolic(pts, f, 0.0, opt.max_delay_s, h, 5e-4, d_centre < 0 ? 2 : 1);
     return best;
   }
   Records residuals(const std::vector<SimRun>& runs, double delay_s) const {
@@ -290,7 +310,11 @@ Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& op
         for (auto& e : candidate_overrides(base, *nu.c[k], {xn[k]})) o.push_back(e);
       return apply_candidate(opt.aircraft_path, base, o, c, x);
     };
+    std::map<std::vector<double>, double> seen;  // (parameter, nuisances) -> nll: the subplex restarts on its start
     auto eval = [&](const std::vector<double>& x, const std::vector<double>& xn) {
+      std::vector<double> key = x;
+      key.insert(key.end(), xn.begin(), xn.end());
+      if (auto it = seen.find(key); it != seen.end()) return it->second;
       ++f.evaluations;
       Evaluator::Fit fx = ev.fit_delay(model(x, xn), d0);
       const double d = fx.delay_s, j = fx.nll;
@@ -300,6 +324,7 @@ Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& op
         for (double v : xn) std::fprintf(stderr, " n=%g", v);
         std::fprintf(stderr, " nll=%.2f d=%.1f ms\n", j, d * 1e3);
       }
+      seen[key] = j;
       return j;
     };
     const std::size_t np = c.params.size();
@@ -308,14 +333,20 @@ Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& op
     if (np == 0) {
       eval({}, nu.x);
     } else {
+      // A 5-point grid over the bounds (the profile need not be unimodal), then 3 steps of successive parabolic
+      // interpolation on the parameter alone: a subplex started on a grid point with a few evaluations in 3-D
+      // mostly stayed there (scoreboard of 31cc05b: 11 of 25 estimates on grid points).
       const CandidateParam& p = c.params[0];
       const int grid = 5;
-      double gj = 1e300;
+      const double spacing = (p.hi - p.lo) / (grid - 1.0);
+      std::vector<std::pair<double, double>> pts;
       for (int i = 0; i < grid; ++i) {
-        const double x = p.lo + (p.hi - p.lo) * i / (grid - 1.0);
-        const double j = eval({x}, nu.x);
-        if (j < gj) gj = j, gx = x;
+        const double x = p.lo + spacing * i;
+        pts.push_back({x, eval({x}, nu.x)});
       }
+      refine_parabolic(pts, [&](double x) { return eval({x}, nu.x); }, p.lo, p.hi, 0.5 * spacing,
+                       1e-3 * (p.hi - p.lo), kParabolicSteps);
+      gx = std::min_element(pts.begin(), pts.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
     }
     if (dim > 0) {
       auto objective = [&](const std::vector<double>& x) {
@@ -326,7 +357,7 @@ Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& op
         std::vector<double> lo, hi, step, x, tol;
         if (np) {
           const CandidateParam& p = c.params[0];
-          lo.push_back(p.lo), hi.push_back(p.hi), step.push_back((p.hi - p.lo) / 8.0), x.push_back(gx);
+          lo.push_back(p.lo), hi.push_back(p.hi), step.push_back((p.hi - p.lo) / 32.0), x.push_back(gx);
           tol.push_back(1e-3 * (p.hi - p.lo));
         }
         for (std::size_t k = 0; k < nu.c.size(); ++k) {
@@ -337,7 +368,7 @@ Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& op
         o.set_lower_bounds(lo);
         o.set_upper_bounds(hi);
         o.set_initial_step(step);
-        o.set_maxeval(std::max(4, opt.max_evaluations - (np ? 5 : 0) + 3 * static_cast<int>(dim - np)));
+        o.set_maxeval(std::max(4, opt.max_evaluations - (np ? 5 + kParabolicSteps : 0) + 3 * static_cast<int>(dim - np)));
         o.set_xtol_abs(tol);
         o.set_min_objective(
             [](const std::vector<double>& x, std::vector<double>&, void* data) {

@@ -42,45 +42,33 @@ std::vector<std::string> make_case(const std::string& dir, const std::string& tr
   if (effect == "random") effect = kEffects[rng() % 7];
   const std::string path = flight::resolve_aircraft_path(opt.aircraft);
   const flight::AircraftParams base = flight::load_aircraft(path);
+  // The truth model is switched exactly as the tool would switch the candidate (one set of override strings).
   std::vector<config::Override> o;
+  auto conceal = [&](const std::string& name, double x) {
+    Candidate c;
+    c.name = name;
+    for (auto& e : candidate_overrides(base, c, {x})) o.push_back(e);
+  };
   std::string pname;
   double pvalue = 0;
   if (effect == "wake_distortion") {
     pname = "k_re", pvalue = uni(0.8, 2.5);
-    o.push_back({"main_rotor.effects.wake_distortion", "true"});
-    o.push_back({"main_rotor.wake_distortion.k_re", num(pvalue)});
   } else if (effect == "aero_lag") {
     pname = "phase_deg", pvalue = uni(15.0, 45.0);
-    o.push_back({"main_rotor.effects.aero_lag", "true"});
-    o.push_back({"main_rotor.aero_lag.phase_deg", "{x: [0, 400], y: [" + num(pvalue) + ", " + num(pvalue) + "]}"});
   } else if (effect == "lag_damper") {
     pname = "scale", pvalue = (rng() % 2) ? uni(0.3, 0.6) : uni(2.0, 3.5);
-    o.push_back({"main_rotor.lag_damper.coefficient_nspm", num(base.main_rotor.lag_damper.coefficient_nspm * pvalue)});
   } else if (effect == "engine") {
     pname = "natural_frequency_radps", pvalue = (rng() % 2) ? uni(5.0, 6.5) : uni(16.0, 30.0);
-    o.push_back({"powertrain.engine_natural_frequency_radps", num(pvalue)});
   } else if (effect == "rigging") {
     pname = "delta_deg", pvalue = ((rng() % 2) ? 1 : -1) * uni(4.0, 10.0);
-    o.push_back({"main_rotor.rigging_phase_deg", num(base.main_rotor.rigging_phase_rad * 180 / M_PI + pvalue)});
   } else if (effect != "none" && effect != "delay") {
     throw std::invalid_argument("unknown effect '" + effect + "' (none, delay, wake_distortion, aero_lag, lag_damper, engine, rigging, random)");
   }
+  if (!pname.empty()) conceal(effect, pvalue);
   // The unrelated parameter error: mass or inertia, +-5 %.
   const bool mass_error = rng() % 2;
   const double err = ((rng() % 2) ? 1 : -1) * uni(0.02, 0.05);
-  if (mass_error) {
-    o.push_back({"body.mass_kg", num(base.body.mass_kg * (1 + err))});
-  } else {
-    std::ostringstream s;
-    s << "[";
-    for (int i = 0; i < 3; ++i) {
-      s << (i ? ", [" : "[");
-      for (int j = 0; j < 3; ++j) s << (j ? ", " : "") << num(base.body.inertia_b_kgm2(i, j) * (1 + err));
-      s << "]";
-    }
-    s << "]";
-    o.push_back({"body.inertia_b_kgm2", s.str()});
-  }
+  conceal(mass_error ? "mass" : "inertia", 1 + err);
   const double delay_s = effect == "delay" ? uni(0.02, 0.05) : uni(0.0, 0.05);
   std::map<std::string, double> bias;
   for (const auto& sn : kSensors) bias[sn.channel] = sn.bias_sd * gauss();
