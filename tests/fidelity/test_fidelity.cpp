@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "rotorsim/fidelity/fidelity.hpp"
 #include "rotorsim/flight/flight_model.hpp"
@@ -91,6 +92,58 @@ TEST(FidelityReplay, MultipleShootingReproducesAndTracksTurbulence) {
     std::printf("%s: open-loop sum NRMS^2 %.3f, 1 s segments %.3f\n", f.c_str(), j_open, j_seg);
     EXPECT_LT(j_seg, 0.5 * j_open);
   }
+}
+
+// The output-delay likelihood of the multiple-shooting replay peaks at the recording's delay. A 48.6 ms delay
+// (seed 1) sits just past a multiple of the 40 ms sample interval: when every segment was reset at the same
+// model time whatever the delay, crossing 40 ms moved a sample from just after one reset to just before the
+// next, and the likelihood (truth model, hover 3211s, light turbulence) peaked at 35 ms. Each segment now owns
+// fixed recorded samples and starts delay-early. Allowed: 5 ms, half the 10 ms (the 2.5 ms grid and the
+// linear interpolation of 25 Hz control samples over the 50 ms-filtered input edges, about 3 ms late).
+TEST(FidelityReplay, DelayLikelihoodPeaksAtTheRecordedDelay) {
+  fidelity::CaseOptions co;
+  co.effect = "delay";
+  co.seed = 1;
+  co.speeds_kt = {0.0};
+  co.axes = {"lateral", "longitudinal"};
+  co.sample_hz = 25.0;
+  const std::string truth_path = tmp("delay_case_truth.json");
+  const auto files = fidelity::make_case(tmp("delay_case"), truth_path, co);
+  ASSERT_EQ(files.size(), 2u);
+  std::stringstream ts;
+  ts << std::ifstream(truth_path).rdbuf();
+  auto field = [&](const std::string& key) {
+    const auto at = ts.str().find("\"" + key + "\": ");
+    return at == std::string::npos ? NAN : std::stod(ts.str().substr(at + key.size() + 4));
+  };
+  const double delay_true_s = field("delay_s"), mass = field("mass_scale"), inertia = field("inertia_scale");
+  ASSERT_TRUE(std::isfinite(delay_true_s));
+  ASSERT_GT(delay_true_s, 0.042);  // the case this test is about: just past the 40 ms multiple
+  // The truth model: the case's mass or inertia error (its only other difference from the file).
+  const auto base = flight::load_aircraft(flight::resolve_aircraft_path("ch124"));
+  fidelity::Candidate nuisance;
+  nuisance.name = std::isfinite(mass) ? "mass" : "inertia";
+  const auto ac = fidelity::apply_candidate(flight::resolve_aircraft_path("ch124"), base, {}, nuisance,
+                                            {std::isfinite(mass) ? mass : inertia});
+  const auto tr = flight::trim(ac, flight::TrimCondition{});
+  ASSERT_TRUE(tr.converged);
+  std::vector<fidelity::Manoeuvre> ms;
+  for (const auto& f : files) ms.push_back(fidelity::prepare_manoeuvre(fidelity::import_recording(f), -1.0));
+  double best_nll = INFINITY, best_d = -1;
+  for (double d = 0.030; d <= 0.0601; d += 0.0025) {
+    auto ro = fidelity::segmented_replay(1.0);
+    ro.reset_delay_s = d;
+    double nll = 0;  // the fit's output-error likelihood: n/2 ln(mean square) per record
+    for (const auto& m : ms) {
+      const auto s = fidelity::replay(ac, m, ro, &tr);
+      ASSERT_TRUE(s.ok) << s.why;
+      for (const auto& x : fidelity::time_metrics(m, s, d)) nll += 0.5 * m.data.t_s.size() * std::log(x.nrms * x.nrms);
+    }
+    std::printf("delay %.1f ms: nll %.2f\n", d * 1e3, nll);
+    if (nll < best_nll) best_nll = nll, best_d = d;
+  }
+  std::printf("likelihood peak %.1f ms, recorded delay %.1f ms\n", best_d * 1e3, delay_true_s * 1e3);
+  EXPECT_NEAR(best_d, delay_true_s, 0.005);
 }
 
 TEST(FidelitySpectra, FirstOrderLagResponseAndUnitCoherence) {

@@ -103,7 +103,6 @@ std::vector<std::string> make_case(const std::string& dir, const std::string& tr
         const double a = std::exp(-dt / tau_s), bq = opt.turbulence_mps * std::sqrt(1 - a * a);
         std::vector<double> ts;
         std::vector<std::vector<double>> ys(std::size(kSensors));
-        std::vector<flight::PilotControls> us;
         std::vector<const flight::Channel*> get;
         for (const auto& sn : kSensors)
           for (const auto& ch : all)
@@ -114,7 +113,6 @@ std::vector<std::string> make_case(const std::string& dir, const std::string& tr
           env.wind_e_mps = tr.condition.wind_e_mps + gust;
           model.set_environment(env);
           ts.push_back(model.time_s());
-          us.push_back(u);
           model.step(u);
           if (!model.state().allFinite()) throw std::runtime_error("truth run diverged: " + spec);
           for (std::size_t j = 0; j < get.size(); ++j) ys[j].push_back(get[j]->get(model.outputs()));
@@ -136,10 +134,10 @@ std::vector<std::string> make_case(const std::string& dir, const std::string& tr
           return y[i - 1] + w * (y[i] - y[i - 1]);
         };
         for (double t = 0; t <= dur; t += 1.0 / opt.sample_hz) {
-          // Controls as commanded (sampled); outputs one step behind in ts, delayed, with noise and bias.
-          std::size_t iu = static_cast<std::size_t>(std::upper_bound(ts.begin(), ts.end(), t) - ts.begin());
-          iu = iu ? iu - 1 : 0;
-          const auto& u = us[iu];
+          // Controls as a data system samples them: the pilot's input at the sample instant (the truth model holds
+          // each step's control over its 4 ms step, as the replay does). Outputs one step behind in ts, delayed,
+          // with noise and bias.
+          const flight::PilotControls u = in.at(t, tr.controls);
           char row[256];
           std::snprintf(row, sizeof row, "%.4f,%.5f,%.5f,%.5f,%.5f", t, u.collective_pct, u.lateral_pct, u.longitudinal_pct, u.pedal_pct);
           f << row;

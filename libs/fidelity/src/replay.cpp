@@ -15,13 +15,18 @@ const std::vector<std::string> kOutputs = {"p_radps", "q_radps", "r_radps", "phi
                                            "v_mps",   "w_mps",   "ax_mps2", "ay_mps2", "az_mps2", "rotor_speed_radps"};
 const std::vector<std::string> kInputs = {"collective_pct", "lateral_pct", "longitudinal_pct", "pedal_pct"};
 
-double interp(const std::vector<double>& t, const std::vector<double>& y, double tq) {
-  if (tq <= t.front()) return y.front();
-  if (tq >= t.back()) return y.back();
-  const auto it = std::upper_bound(t.begin(), t.end(), tq);
+// Linear interpolation over the index range [b, e) of (t, y), held at its ends.
+double interp_within(const std::vector<double>& t, const std::vector<double>& y, std::size_t b, std::size_t e, double tq) {
+  if (e <= b) return y.empty() ? 0.0 : y[std::min(b, y.size() - 1)];
+  if (tq <= t[b]) return y[b];
+  if (tq >= t[e - 1]) return y[e - 1];
+  const auto it = std::upper_bound(t.begin() + static_cast<long>(b), t.begin() + static_cast<long>(e), tq);
   const std::size_t i = static_cast<std::size_t>(it - t.begin());
   const double a = (tq - t[i - 1]) / (t[i] - t[i - 1]);
   return y[i - 1] + a * (y[i] - y[i - 1]);
+}
+double interp(const std::vector<double>& t, const std::vector<double>& y, double tq) {
+  return interp_within(t, y, 0, t.size(), tq);
 }
 // Local straight-line fit of y about tq with biweight kernel weights (1 - (dt/h)^2)^2 over |dt| < h, evaluated
 // at tq: the recorded state for a reset, with the sensor noise averaged down, a ramp (a rate building up) kept
@@ -165,13 +170,20 @@ SimRun replay(const flight::AircraftParams& aircraft, const Manoeuvre& m, const 
       resets.push_back({&m.data.at("theta_deg"), m.quiet_mean.at("theta_deg"), M_PI / 180, kEuler + 1, euler_trim.y()});
   }
   const double smooth_s = 2.5 * (t.back() - t.front()) / (t.size() - 1);  // two samples either side
-  double next_reset_s = t.front() + opt.segment_s;
+  // Segment j owns the recorded samples in [T_j, T_j+1), T_j = t0 + j segment_s, so every segment compares the
+  // same samples at the same times after its reset whatever the delay. Its model run therefore starts at
+  // T_j - delay, from the state recorded at T_j. (Resetting at T_j instead moves a sample from just after one
+  // reset to just before the next each time the delay crosses a multiple of the sample interval: a sawtooth in
+  // the likelihood that pulled the fitted delay below those multiples, e.g. 35 ms for a 40 ms truth.)
+  double next_reset_s = t.front() + opt.segment_s;  // T_j, recording time
   Eigen::VectorXd x_reset;
   for (long k = 0; k < steps; ++k) {
     flight::PilotControls u = trim_result->controls;
     double* uc[4] = {&u.collective_pct, &u.lateral_pct, &u.longitudinal_pct, &u.pedal_pct};
     const double tr = t.front() + model.time_s();
-    if (!resets.empty() && tr >= next_reset_s - 0.5 * model.dt_s()) {
+    if (!resets.empty() && tr >= next_reset_s - opt.reset_delay_s - 0.5 * model.dt_s()) {
+      s.segment_begin.push_back(s.t_s.size());
+      s.segment_rec_start_s.push_back(next_reset_s);
       next_reset_s += opt.segment_s;
       x_reset = model.state();
       Eigen::Vector3d euler = flight::euler_from_quaternion(x_reset.data());
@@ -204,7 +216,20 @@ std::vector<double> sim_perturbation(const SimRun& s, const Manoeuvre& m, const 
   std::vector<double> y(t.size());
   const auto& ys = s.channels.at(ch);
   const double y0 = s.trim_value.at(ch);
-  for (std::size_t i = 0; i < t.size(); ++i) y[i] = interp(s.t_s, ys, t[i] - delay_s) - y0;
+  // Each sample from the segment that owns it (see replay): the model's output is discontinuous at a reset.
+  std::size_t seg = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    while (seg < s.segment_rec_start_s.size() && t[i] >= s.segment_rec_start_s[seg]) ++seg;
+    const std::size_t b = seg ? s.segment_begin[seg - 1] : 0;
+    const std::size_t e = seg < s.segment_begin.size() ? s.segment_begin[seg] : s.t_s.size();
+    const double tq = t[i] - delay_s;
+    if (seg == 0 || e - b < 2 || tq >= s.t_s[b]) {
+      y[i] = interp_within(s.t_s, ys, b, e, tq) - y0;
+    } else {  // less than a step before the segment's first output: extrapolate its first two
+      const double a = (tq - s.t_s[b]) / (s.t_s[b + 1] - s.t_s[b]);
+      y[i] = ys[b] + a * (ys[b + 1] - ys[b]) - y0;
+    }
+  }
   return y;
 }
 

@@ -65,6 +65,10 @@ struct SimRun {
   std::vector<double> t_s;
   std::map<std::string, std::vector<double>> channels;
   std::map<std::string, double> trim_value;
+  /// Multiple shooting: segment j >= 1 owns the recorded samples from segment_rec_start_s[j-1] (recording time)
+  /// and its outputs start at index segment_begin[j-1] of t_s. Empty for one open-loop run.
+  std::vector<std::size_t> segment_begin;
+  std::vector<double> segment_rec_start_s;
 };
 struct ReplayOptions {
   double height_agl_m = 1000.0;
@@ -74,7 +78,8 @@ struct ReplayOptions {
   /// drift the model has no way to reproduce; the residual then measures the response within each segment.
   /// 0: one open-loop replay from the trim.
   double segment_s = 0.0;
-  /// The recorded state used for the reset at time t is read at t + reset_delay_s (the output delay).
+  /// The output delay: the segment owning the samples from T is reset at model time T - reset_delay_s to the
+  /// state recorded at T (compare with sim_perturbation at the same delay).
   double reset_delay_s = 0.0;
 };
 /// The fidelity fit's default: 1 s multiple-shooting segments (long enough for the initial on- and off-axis
