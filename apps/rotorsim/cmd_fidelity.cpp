@@ -31,7 +31,8 @@ const char* kFidelityUsage = R"(usage: rotorsim fidelity --aircraft NAME|FILE --
 const char* kCaseUsage = R"(usage: rotorsim fidelity-case --out DIR --truth FILE [options]
   Makes concealed-effect recordings DIR/rec_*.csv; the truth goes to FILE (keep it outside DIR).
   --aircraft NAME      default ch124
-  --effect E           none, delay, wake_distortion, aero_lag, lag_damper, engine, rigging, random (default)
+  --effect E           none, delay, wake_distortion, aero_lag, lag_damper, engine, rigging, blade_flex,
+                       ground_effect, random (default)
   --seed N             default 1
   --speeds-kt LIST     default 0,60
   --manoeuvres LIST    of doublet,3211,sweep (default 3211)
@@ -39,6 +40,9 @@ const char* kCaseUsage = R"(usage: rotorsim fidelity-case --out DIR --truth FILE
   --sample-hz F        recording rate (default 50)
   --turbulence-mps S   Gauss-Markov gust standard deviation (default 0.3: light turbulence)
   --amplitude-scale K  input amplitudes 3 % cyclic/collective, 4 % pedal, times K (default 1)
+  --height-agl-m H     CG height above the ground of the truth's trim (default 1000; recorded as h_agl_m)
+  --set KEY=VALUE      the model the tool will be given (repeatable); the truth is it with the effect on.
+                       ground_effect: --set main_rotor.effects.ground_effect=false --height-agl-m 4 (in ground effect)
 )";
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
@@ -104,7 +108,7 @@ int cmd_fidelity(int argc, char** argv) {
 
 int cmd_fidelity_case(int argc, char** argv) {
   Args a(argc, argv, 2, {"--out", "--truth", "--aircraft", "--effect", "--seed", "--speeds-kt", "--manoeuvres", "--axes", "--sample-hz",
-          "--turbulence-mps", "--amplitude-scale"}, {"--help"});
+          "--turbulence-mps", "--amplitude-scale", "--height-agl-m", "--set"}, {"--help"});
   if (a.flag("--help")) {
     std::cout << kCaseUsage;
     return 0;
@@ -119,6 +123,9 @@ int cmd_fidelity_case(int argc, char** argv) {
   o.sample_hz = a.num_or("--sample-hz", o.sample_hz);
   o.turbulence_mps = a.num_or("--turbulence-mps", o.turbulence_mps);
   o.amplitude_scale = a.num_or("--amplitude-scale", o.amplitude_scale);
+  o.height_agl_m = a.num_or("--height-agl-m", o.height_agl_m);
+  for (const auto& s : a.all("--set")) o.overrides.push_back(rotorsim::config::parse_override(s));
+  if (!(o.height_agl_m >= 0.0 && o.height_agl_m <= 20000.0)) throw UsageError("--height-agl-m must be in [0, 20000]");
   if (!(o.amplitude_scale > 0.0 && o.amplitude_scale <= 5.0)) throw UsageError("--amplitude-scale must be in (0, 5]");
   if (!(o.sample_hz >= 5.0 && o.sample_hz <= 250.0)) throw UsageError("--sample-hz must be in [5, 250]");
   if (!(o.turbulence_mps >= 0.0 && o.turbulence_mps <= 3.0)) throw UsageError("--turbulence-mps must be in [0, 3]");

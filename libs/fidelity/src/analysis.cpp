@@ -47,34 +47,39 @@ void refine_parabolic(std::vector<std::pair<double, double>>& pts, F&& f, double
 }
 
 constexpr int kParabolicSteps = 3;  // candidate parameter refinement after its grid
+using Condition = std::pair<double, double>;  // trim speed (kt), CG height above ground (m)
 
 struct Evaluator {
   const std::vector<Manoeuvre>& ms;
   const FidelityOptions& opt;
   ReplayOptions replay;                       // segment length and heights (each replay call sets its reset delay)
   std::vector<double> n_eff;                  // per record: effective independent samples (baseline residuals)
-  std::map<double, flight::TrimResult> warm;  // baseline trims: warm starts for the candidates' trims
+  std::map<Condition, flight::TrimResult> warm;  // baseline trims: warm starts for the candidates' trims
 
-  // Trims once per distinct speed (warm-started from the baseline's trims: a few ms when nothing changed).
-  std::vector<flight::TrimResult> trims_for(const flight::AircraftParams& ac, std::vector<double>& speeds) {
-    speeds.clear();
+  // The trim condition of a manoeuvre: its speed and its height above ground (recorded, or the replay's).
+  Condition condition_of(const Manoeuvre& m) const {
+    return {m.trim_speed_kt, m.height_agl_m >= 0 ? m.height_agl_m : replay.height_agl_m};
+  }
+  // Trims once per distinct condition (warm-started from the baseline's trims: a few ms when nothing changed).
+  std::vector<flight::TrimResult> trims_for(const flight::AircraftParams& ac, std::vector<Condition>& conds) {
+    conds.clear();
     for (const auto& m : ms)
-      if (std::find(speeds.begin(), speeds.end(), m.trim_speed_kt) == speeds.end()) speeds.push_back(m.trim_speed_kt);
-    std::vector<flight::TrimResult> trims(speeds.size());
-    par(speeds.size(), [&](std::size_t i) {
+      if (std::find(conds.begin(), conds.end(), condition_of(m)) == conds.end()) conds.push_back(condition_of(m));
+    std::vector<flight::TrimResult> trims(conds.size());
+    par(conds.size(), [&](std::size_t i) {
       flight::TrimCondition c;
-      c.speed_kt = speeds[i];
+      c.speed_kt = conds[i].first;
       c.altitude_m = replay.altitude_m;
-      c.height_agl_m = replay.height_agl_m;
-      auto w = warm.find(speeds[i]);
+      c.height_agl_m = conds[i].second;
+      auto w = warm.find(conds[i]);
       const auto t0 = std::chrono::steady_clock::now();
       trims[i] = flight::trim(ac, c, {}, w == warm.end() ? nullptr : &w->second);
       if (std::getenv("ROTORSIM_FIDELITY_TRACE"))
         std::fprintf(stderr, "trim %.3f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     });
     if (warm.empty())
-      for (std::size_t i = 0; i < speeds.size(); ++i)
-        if (trims[i].converged) warm[speeds[i]] = trims[i];
+      for (std::size_t i = 0; i < conds.size(); ++i)
+        if (trims[i].converged) warm[conds[i]] = trims[i];
     return trims;
   }
   template <class F>
@@ -93,12 +98,12 @@ struct Evaluator {
   }
   // Replays every manoeuvre with the resets read at reset_delay_s.
   std::vector<SimRun> replays(const flight::AircraftParams& ac, const std::vector<flight::TrimResult>& trims,
-                              const std::vector<double>& speeds, double reset_delay_s) const {
+                              const std::vector<Condition>& conds, double reset_delay_s) const {
     ReplayOptions ro = replay;
     ro.reset_delay_s = reset_delay_s;
     std::vector<SimRun> runs(ms.size());
     par(ms.size(), [&](std::size_t i) {
-      const auto k = std::find(speeds.begin(), speeds.end(), ms[i].trim_speed_kt) - speeds.begin();
+      const auto k = std::find(conds.begin(), conds.end(), condition_of(ms[i])) - conds.begin();
       runs[i] = fidelity::replay(ac, ms[i], ro, &trims[k]);
     });
     return runs;
@@ -112,16 +117,16 @@ struct Evaluator {
   // every delay tried is a new set of replays: a 25 ms grid over the whole range on the first call (no centre),
   // then successive parabolic interpolation about the centre.
   Fit fit_delay(const flight::AircraftParams& ac, double d_centre = -1) {
-    std::vector<double> speeds;
-    const auto trims = trims_for(ac, speeds);
+    std::vector<Condition> conds;
+    const auto trims = trims_for(ac, conds);
     Fit best;
     if (replay.segment_s <= 0) {  // open loop: the delay only shifts the comparison
-      best.runs = replays(ac, trims, speeds, 0.0);
+      best.runs = replays(ac, trims, conds, 0.0);
       std::tie(best.delay_s, best.nll) = best_compare_delay(best.runs, 0.0, opt.max_delay_s);
       return best;
     }
     auto f = [&](double d) {
-      auto runs = replays(ac, trims, speeds, d);
+      auto runs = replays(ac, trims, conds, d);
       const double j = nll(residuals(runs, d));
       if (std::getenv("ROTORSIM_FIDELITY_TRACE_DELAY")) std::fprintf(stderr, "  delay %.2f ms nll %.2f\n", d * 1e3, j);
       if (j < best.nll) best.nll = j, best.delay_s = d, best.runs = std::move(runs);
@@ -329,36 +334,41 @@ Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& op
     };
     const std::size_t np = c.params.size();
     const std::size_t dim = (np || refit_switch) ? np + nu.c.size() : 0;
-    double gx = 0;
+    double gx = 0;  // the grid's best point, in the search coordinate
     if (np == 0) {
       eval({}, nu.x);
     } else {
       // A 5-point grid over the bounds (the profile need not be unimodal), then 3 steps of successive parabolic
       // interpolation on the parameter alone: a subplex started on a grid point with a few evaluations in 3-D
       // mostly stayed there (scoreboard of 31cc05b: 11 of 25 estimates on grid points).
+      // All in the parameter's search coordinate (ln for a log-scale parameter).
       const CandidateParam& p = c.params[0];
+      const double ulo = p.to_search(p.lo), uhi = p.to_search(p.hi);
       const int grid = 5;
-      const double spacing = (p.hi - p.lo) / (grid - 1.0);
+      const double spacing = (uhi - ulo) / (grid - 1.0);
+      auto eval_u = [&](double u) { return eval({p.from_search(u)}, nu.x); };
       std::vector<std::pair<double, double>> pts;
       for (int i = 0; i < grid; ++i) {
-        const double x = p.lo + spacing * i;
-        pts.push_back({x, eval({x}, nu.x)});
+        const double u = ulo + spacing * i;
+        pts.push_back({u, eval_u(u)});
       }
-      refine_parabolic(pts, [&](double x) { return eval({x}, nu.x); }, p.lo, p.hi, 0.5 * spacing,
-                       1e-3 * (p.hi - p.lo), kParabolicSteps);
+      refine_parabolic(pts, eval_u, ulo, uhi, 0.5 * spacing, 1e-3 * (uhi - ulo), kParabolicSteps);
       gx = std::min_element(pts.begin(), pts.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
     }
     if (dim > 0) {
-      auto objective = [&](const std::vector<double>& x) {
-        return eval(std::vector<double>(x.begin(), x.begin() + np), std::vector<double>(x.begin() + np, x.end()));
+      auto objective = [&](const std::vector<double>& x) {  // x[0]: the candidate's search coordinate
+        std::vector<double> xc(x.begin(), x.begin() + np);
+        if (np) xc[0] = c.params[0].from_search(xc[0]);
+        return eval(xc, std::vector<double>(x.begin() + np, x.end()));
       };
       try {
         nlopt::opt o(nlopt::LN_SBPLX, static_cast<unsigned>(dim));
         std::vector<double> lo, hi, step, x, tol;
         if (np) {
           const CandidateParam& p = c.params[0];
-          lo.push_back(p.lo), hi.push_back(p.hi), step.push_back((p.hi - p.lo) / 32.0), x.push_back(gx);
-          tol.push_back(1e-3 * (p.hi - p.lo));
+          const double ulo = p.to_search(p.lo), uhi = p.to_search(p.hi);
+          lo.push_back(ulo), hi.push_back(uhi), step.push_back((uhi - ulo) / 32.0), x.push_back(gx);
+          tol.push_back(1e-3 * (uhi - ulo));
         }
         for (std::size_t k = 0; k < nu.c.size(); ++k) {
           const CandidateParam& pn = nu.c[k]->params[0];
@@ -396,13 +406,13 @@ Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& op
     // correction for time-correlated residuals.
     if (!c.params.empty()) {
       const CandidateParam& p = c.params[0];
-      const double h = 0.02 * (p.hi - p.lo);
-      const double xp = std::min(p.hi, f.values[0] + h), xm = std::max(p.lo, f.values[0] - h);
+      const double u = p.to_search(f.values[0]), h = 0.02 * (p.to_search(p.hi) - p.to_search(p.lo));
+      const double xp = p.from_search(std::min(p.to_search(p.hi), u + h)), xm = p.from_search(std::max(p.to_search(p.lo), u - h));
       auto at = [&](double x) {
-        std::vector<double> speeds;
+        std::vector<Condition> conds;
         const flight::AircraftParams ac = model({x}, f.nuisance_values);
-        const auto trims = ev.trims_for(ac, speeds);
-        return ev.residuals(ev.replays(ac, trims, speeds, best_d), best_d);
+        const auto trims = ev.trims_for(ac, conds);
+        return ev.residuals(ev.replays(ac, trims, conds, best_d), best_d);
       };
       const Records ep = at(xp), em = at(xm);
       double info = 0;

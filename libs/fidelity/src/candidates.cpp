@@ -1,5 +1,6 @@
 // Candidate library: each a model switch with bounded parameters, discovered from the config keys the build
 // accepts (an effect the build lacks is reported "not available in this build", never faked).
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -15,6 +16,9 @@ std::string num(double v) {
   return b;
 }
 }  // namespace
+
+double CandidateParam::to_search(double x) const { return log_scale ? std::log(x) : x; }
+double CandidateParam::from_search(double u) const { return log_scale ? std::exp(u) : u; }
 
 std::vector<config::Override> candidate_overrides(const flight::AircraftParams& base, const Candidate& c,
                                                   const std::vector<double>& x) {
@@ -63,10 +67,12 @@ std::vector<Candidate> candidate_library(const std::string& aircraft_path, const
        {{"phase_deg", 3.0, 60.0, 0.0}}, "cyclic inputs at 60 kt and in hover: the aerodynamic lag persists with speed"});
   add({"blade_flex", "flexible blades (modal flap)", true, "", false, {}, "high-frequency cyclic sweeps"});
   add({"ground_effect", "ground effect switched the other way", true, "", false, {}, "collective steps near the ground"});
-  add({"lag_damper", "lag-damper damping scale", true, "", false, {{"scale", 0.25, 4.0, 1.0}},
+  // Lag damper and engine: bounds spanning ratios of 16 and 9, searched in ln(value) (a linear 5-point grid over
+  // [0.25, 4] had no point between 0.25 and 1.19, and the lag-damper scale 0.53 of ctest case 105 fitted 0.72).
+  add({"lag_damper", "lag-damper damping scale", true, "", false, {{"scale", 0.25, 4.0, 1.0, true}},
        "cyclic sweeps through the regressive lag frequency"});
   add({"engine", "engine/governor torque response (rotor-speed dynamics)", true, "", false,
-       {{"natural_frequency_radps", 4.5, 40.0, base.powertrain.engine_natural_frequency_radps}},
+       {{"natural_frequency_radps", 4.5, 40.0, base.powertrain.engine_natural_frequency_radps, true}},
        "collective steps with rotor speed recorded"});
   add({"rigging", "control rigging (swashplate) phase offset", true, "", false, {{"delta_deg", -20.0, 20.0, 0.0}},
        "a lateral cyclic step: control coupling appears at the first instant, rate coupling only as the rate builds"});

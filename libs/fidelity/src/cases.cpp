@@ -18,12 +18,16 @@ namespace {
 struct Sensor {
   const char* channel;
   double noise_sd, bias_sd;
+  bool own_stream = false;  // bias and noise from a separate random stream: adding this instrument left the other
+                            // channels' draws (and every earlier case's recordings) unchanged
 };
-// Representative flight-test instrumentation: AHRS rates and attitudes, INS velocities, accelerometers, rotor tach.
+// Representative flight-test instrumentation: AHRS rates and attitudes, INS velocities, accelerometers, rotor tach,
+// radar altimeter.
 const Sensor kSensors[] = {{"p_radps", 0.002, 0.004},  {"q_radps", 0.002, 0.004},  {"r_radps", 0.002, 0.004},
                            {"phi_deg", 0.05, 0.3},     {"theta_deg", 0.05, 0.3},   {"u_mps", 0.05, 0.1},
                            {"v_mps", 0.05, 0.1},       {"w_mps", 0.05, 0.1},       {"ax_mps2", 0.05, 0.05},
-                           {"ay_mps2", 0.05, 0.05},    {"az_mps2", 0.05, 0.05},    {"rotor_speed_radps", 0.01, 0.02}};
+                           {"ay_mps2", 0.05, 0.05},    {"az_mps2", 0.05, 0.05},    {"rotor_speed_radps", 0.01, 0.02},
+                           {"h_agl_m", 0.05, 0.1, true}};
 std::string num(double v) {
   char b[64];
   std::snprintf(b, sizeof b, "%.9g", v);
@@ -37,17 +41,22 @@ std::vector<std::string> make_case(const std::string& dir, const std::string& tr
   std::mt19937_64 rng(opt.seed * 7919ULL + 17);
   auto uni = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
   auto gauss = [&]() { return std::normal_distribution<double>(0.0, 1.0)(rng); };
-  static const char* kEffects[] = {"none", "delay", "wake_distortion", "aero_lag", "lag_damper", "engine", "rigging"};
+  std::mt19937_64 rng_own(opt.seed * 104729ULL + 3);
+  auto gauss_for = [&](const Sensor& sn) {
+    return sn.own_stream ? std::normal_distribution<double>(0.0, 1.0)(rng_own) : gauss();
+  };
+  static const char* kEffects[] = {"none", "delay", "wake_distortion", "aero_lag", "lag_damper", "engine", "rigging",
+                                   "blade_flex", "ground_effect"};
   std::string effect = opt.effect;
-  if (effect == "random") effect = kEffects[rng() % 7];
+  if (effect == "random") effect = kEffects[rng() % std::size(kEffects)];
   const std::string path = flight::resolve_aircraft_path(opt.aircraft);
-  const flight::AircraftParams base = flight::load_aircraft(path);
+  const flight::AircraftParams base = flight::load_aircraft(path, opt.overrides);
   // The truth model is switched exactly as the tool would switch the candidate (one set of override strings).
-  std::vector<config::Override> o;
-  auto conceal = [&](const std::string& name, double x) {
+  std::vector<config::Override> o = opt.overrides;
+  auto conceal = [&](const std::string& name, const std::vector<double>& x) {
     Candidate c;
     c.name = name;
-    for (auto& e : candidate_overrides(base, c, {x})) o.push_back(e);
+    for (auto& e : candidate_overrides(base, c, x)) o.push_back(e);
   };
   std::string pname;
   double pvalue = 0;
@@ -61,17 +70,26 @@ std::vector<std::string> make_case(const std::string& dir, const std::string& tr
     pname = "natural_frequency_radps", pvalue = (rng() % 2) ? uni(5.0, 6.5) : uni(16.0, 30.0);
   } else if (effect == "rigging") {
     pname = "delta_deg", pvalue = ((rng() % 2) ? 1 : -1) * uni(4.0, 10.0);
+  } else if (effect == "blade_flex") {
+    conceal(effect, {});  // a switch: the flexible blades (modal flap) of the aircraft's own data
+  } else if (effect == "ground_effect") {
+    // A switch, relative to the tool's model (opt.overrides): meaningful only in ground effect.
+    if (opt.height_agl_m > 2.0 * base.main_rotor.radius_m)
+      throw std::invalid_argument("ground_effect: the case must be flown in ground effect (height_agl_m <= 2 R = " +
+                                  num(2.0 * base.main_rotor.radius_m) + " m)");
+    conceal(effect, {});
   } else if (effect != "none" && effect != "delay") {
-    throw std::invalid_argument("unknown effect '" + effect + "' (none, delay, wake_distortion, aero_lag, lag_damper, engine, rigging, random)");
+    throw std::invalid_argument("unknown effect '" + effect +
+                                "' (none, delay, wake_distortion, aero_lag, lag_damper, engine, rigging, blade_flex, ground_effect, random)");
   }
-  if (!pname.empty()) conceal(effect, pvalue);
+  if (!pname.empty()) conceal(effect, {pvalue});
   // The unrelated parameter error: mass or inertia, +-5 %.
   const bool mass_error = rng() % 2;
   const double err = ((rng() % 2) ? 1 : -1) * uni(0.02, 0.05);
-  conceal(mass_error ? "mass" : "inertia", 1 + err);
+  conceal(mass_error ? "mass" : "inertia", {1 + err});
   const double delay_s = effect == "delay" ? uni(0.02, 0.05) : uni(0.0, 0.05);
   std::map<std::string, double> bias;
-  for (const auto& sn : kSensors) bias[sn.channel] = sn.bias_sd * gauss();
+  for (const auto& sn : kSensors) bias[sn.channel] = sn.bias_sd * gauss_for(sn);
   const flight::AircraftParams truth = flight::load_aircraft(path, o);
 
   std::vector<std::string> files;
@@ -79,6 +97,7 @@ std::vector<std::string> make_case(const std::string& dir, const std::string& tr
   for (double v_kt : opt.speeds_kt) {
     flight::TrimCondition c;
     c.speed_kt = v_kt;
+    c.height_agl_m = opt.height_agl_m;
     const flight::TrimResult tr = flight::trim(truth, c);
     if (!tr.converged) throw std::runtime_error("truth trim failed at " + num(v_kt) + " kt: " + tr.reason);
     for (const auto& axis : opt.axes)
@@ -142,7 +161,7 @@ std::vector<std::string> make_case(const std::string& dir, const std::string& tr
           std::snprintf(row, sizeof row, "%.4f,%.5f,%.5f,%.5f,%.5f", t, u.collective_pct, u.lateral_pct, u.longitudinal_pct, u.pedal_pct);
           f << row;
           for (std::size_t j = 0; j < std::size(kSensors); ++j) {
-            const double y = interp(ys[j], t - delay_s - dt) + bias[kSensors[j].channel] + kSensors[j].noise_sd * gauss();
+            const double y = interp(ys[j], t - delay_s - dt) + bias[kSensors[j].channel] + kSensors[j].noise_sd * gauss_for(kSensors[j]);
             f << "," << num(y);
           }
           f << "\n";
@@ -154,7 +173,7 @@ std::vector<std::string> make_case(const std::string& dir, const std::string& tr
   t << "{\"effect\": \"" << effect << "\", \"parameter\": {";
   if (!pname.empty()) t << "\"" << pname << "\": " << num(pvalue);
   t << "}, \"delay_s\": " << num(delay_s) << ", \"" << (mass_error ? "mass_scale" : "inertia_scale") << "\": " << num(1 + err)
-    << ", \"aircraft\": \"" << opt.aircraft << "\", \"seed\": " << opt.seed << ", \"bias\": {";
+    << ", \"height_agl_m\": " << num(opt.height_agl_m) << ", \"aircraft\": \"" << opt.aircraft << "\", \"seed\": " << opt.seed << ", \"bias\": {";
   bool first = true;
   for (const auto& [k, b] : bias) t << (first ? "" : ", ") << "\"" << k << "\": " << num(b), first = false;
   t << "}}\n";

@@ -110,6 +110,8 @@ Manoeuvre prepare_manoeuvre(FlightData data, double trim_speed_kt) {
     if (trim_speed_kt < 2.0) trim_speed_kt = 0.0;  // hover: velocities are sensor noise and bias
   }
   m.trim_speed_kt = trim_speed_kt;
+  // Rounded to 0.5 m, so that the altimeter's noise and bias do not split one flight condition into several trims.
+  if (data.has("h_agl_m")) m.height_agl_m = std::max(0.0, 0.5 * std::round(2.0 * m.quiet_mean["h_agl_m"]));
   m.data = std::move(data);
   return m;
 }
@@ -122,7 +124,7 @@ SimRun replay(const flight::AircraftParams& aircraft, const Manoeuvre& m, const 
     flight::TrimCondition c;
     c.speed_kt = m.trim_speed_kt;
     c.altitude_m = opt.altitude_m;
-    c.height_agl_m = opt.height_agl_m;
+    c.height_agl_m = m.height_agl_m >= 0 ? m.height_agl_m : opt.height_agl_m;
     own = flight::trim(aircraft, c);
     trim_result = &own;
   }

@@ -161,6 +161,7 @@ void FlightModel::derivatives(const double* x, const PilotControls& u, double* x
     out->specific_force_b_mps2 = out->accel_b_mps2 - body.gravity_b_mps2;
     out->airspeed_mps = (vel_b_mps - body.wind_b_mps).norm();
     out->altitude_m = altitude_m;
+    out->height_agl_m = body.height_agl_m;
     out->rotor_speed_radps = omega_radps;
     out->rotor_azimuth_rad = x[azimuth_index()];
     out->main_rotor = rout;

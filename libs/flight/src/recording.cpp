@@ -35,6 +35,7 @@ const std::vector<Channel>& recording_channels() {
       {"x_n_m", "position north of the start", [](const ModelOutputs& o) { return o.pos_e_m.x(); }},
       {"y_e_m", "position east of the start", [](const ModelOutputs& o) { return o.pos_e_m.y(); }},
       {"h_m", "altitude above sea level", [](const ModelOutputs& o) { return o.altitude_m; }},
+      {"h_agl_m", "height of the CG above the ground (radar altimeter; ground effect)", [](const ModelOutputs& o) { return o.height_agl_m; }},
       {"vn_mps", "velocity north", [](const ModelOutputs& o) { return o.vel_e_mps.x(); }},
       {"ve_mps", "velocity east", [](const ModelOutputs& o) { return o.vel_e_mps.y(); }},
       {"vd_mps", "velocity down", [](const ModelOutputs& o) { return o.vel_e_mps.z(); }},

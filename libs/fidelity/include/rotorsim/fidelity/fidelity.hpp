@@ -48,6 +48,7 @@ double cifer_cost(const FrequencyResponse& ref, const FrequencyResponse& model, 
 struct Manoeuvre {
   FlightData data;
   double trim_speed_kt = 0.0;
+  double height_agl_m = -1.0;              ///< quiet-window mean of a recorded h_agl_m to 0.5 m (< 0: not recorded)
   std::vector<std::string> outputs;        ///< compared channels present in the recording
   std::vector<std::string> inputs;         ///< control channels present
   std::string excited_input;               ///< the control with the largest increment ("" if none)
@@ -71,7 +72,7 @@ struct SimRun {
   std::vector<double> segment_rec_start_s;
 };
 struct ReplayOptions {
-  double height_agl_m = 1000.0;
+  double height_agl_m = 1000.0;  ///< used where the recording has no h_agl_m (radar altimeter)
   double altitude_m = 0.0;
   /// Multiple shooting: every segment_s the body states that the recording measures (u v w, p q r, phi theta,
   /// rotor speed) are reset to the recorded values, so turbulence and an unstable hover cannot accumulate a
@@ -120,6 +121,11 @@ std::vector<PairResponse> pair_responses(const Manoeuvre& m, const SimRun& s, do
 struct CandidateParam {
   std::string name;       ///< e.g. "k_re", "phase_deg", "scale"
   double lo, hi, off;     ///< bounds and the value equivalent to "effect absent"
+  /// Searched in ln(value): a positive scale or rate whose bounds span a large ratio (the grid, refinement and
+  /// subplex steps are then ratios, as fine at 0.3 as at 3).
+  bool log_scale = false;
+  double to_search(double x) const;    ///< value -> search coordinate
+  double from_search(double u) const;  ///< search coordinate -> value
 };
 struct Candidate {
   std::string name;
@@ -193,7 +199,7 @@ void write_report(const std::string& dir, const std::vector<Manoeuvre>& manoeuvr
 // ---------------------------------------------------------------- concealed-effect cases
 struct CaseOptions {
   std::string aircraft = "ch124";
-  std::string effect = "random";   ///< none, delay, wake_distortion, aero_lag, lag_damper, engine, rigging, random
+  std::string effect = "random";   ///< none, delay, wake_distortion, aero_lag, lag_damper, engine, rigging, blade_flex, random
   unsigned seed = 1;
   std::vector<double> speeds_kt = {0.0, 60.0};
   std::vector<std::string> manoeuvres = {"3211"};  ///< of doublet, 3211, sweep
@@ -201,6 +207,10 @@ struct CaseOptions {
   double sample_hz = 50.0;
   double turbulence_mps = 0.3;
   double amplitude_scale = 1.0;    ///< input amplitudes: 3 % cyclic and collective, 4 % pedal, times this
+  double height_agl_m = 1000.0;    ///< CG height above the ground of the truth's trim (recorded as h_agl_m)
+  /// The model the tool will be given (its --set values): the truth is this model with the effect switched on.
+  /// ground_effect needs one without ground effect (main_rotor.effects.ground_effect=false) and a low height.
+  std::vector<config::Override> overrides;
 };
 /// Writes DIR/rec_*.csv (the recordings) and DIR/../truth_NAME.json via truth_path (never read by the tool).
 /// Returns the recording paths.

@@ -40,6 +40,7 @@ struct ModelOutputs {
   Vector3d specific_force_b_mps2 = Vector3d::Zero();  ///< accel minus gravity: what an accelerometer at the CG reads
   double airspeed_mps = 0.0;
   double altitude_m = 0.0;
+  double height_agl_m = 0.0;                     ///< CG above the ground plane (what a radar altimeter reads)
   double rotor_speed_radps = 0.0;
   double rotor_azimuth_rad = 0.0;
   MainRotorOutput main_rotor;
