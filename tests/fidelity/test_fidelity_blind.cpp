@@ -160,7 +160,7 @@ TEST(FidelityBlind, PureDelayIsAttributedToDelay) {
 // instant, lag damper and engine searched in ln): wake distortion named, k_re 1.433 vs true 1.193 (outside the 0.2
 // bound); aero lag named, 38.92 vs 40.00 deg; lag damper named, 0.588 vs 0.532; engine named, 19.93 vs 23.49 rad/s
 // (15.2 % off: outside the 15 % bound; 20.12 with the linear search); rigging named. Blade flex: not named (its
-// gain over the null model 0.7, below the margin of 20: flexible blades barely show in hover 3211s). Ground effect
+// BIC 3.8 above the null model's: flexible blades barely show in hover 3211s). Ground effect
 // (flown at 4 m, the tool's model without it): not named, gain 2.2; the mass nuisance went to its bound 0.9 and
 // explains almost as much (in a steady hover ground effect acts like a lighter aircraft).
 TEST(FidelityBlind, WakeDistortion) { score_effect_case(run_blind(ci_case("wake_distortion", 103)), true, false); }
