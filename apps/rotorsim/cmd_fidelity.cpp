@@ -26,6 +26,7 @@ const char* kFidelityUsage = R"(usage: rotorsim fidelity --aircraft NAME|FILE --
   --bic-margin X       BIC drop a candidate must earn over the null model (default 20)
   --segment-s S        multiple-shooting segment: the measured body states are reset every S s (default 1; 0: open loop)
   --threads N          1 (default) or 2 worker threads (results identical to 1; test FidelityThreads)
+  --no-gust-estimate   do not estimate a constant gust per segment (turbulence left in the residuals)
   --set KEY=VALUE      baseline model override (repeatable)
 )";
 const char* kCaseUsage = R"(usage: rotorsim fidelity-case --out DIR --truth FILE [options]
@@ -58,7 +59,7 @@ int cmd_fidelity(int argc, char** argv) {
   Args a(argc, argv, 2,
          {"--aircraft", "--recording", "--mapping", "--trim-speed-kt", "--height-agl-m", "--candidates", "--out",
           "--max-evals", "--bic-margin", "--threads", "--segment-s", "--set"},
-         {"--help"});
+         {"--help", "--no-gust-estimate"});
   if (a.flag("--help")) {
     std::cout << kFidelityUsage;
     return 0;
@@ -73,6 +74,7 @@ int cmd_fidelity(int argc, char** argv) {
   if (opt.replay.segment_s < 0) throw UsageError("--segment-s must be >= 0 (0: one open-loop replay)");
   opt.max_evaluations = static_cast<int>(a.num_or("--max-evals", 14));
   opt.bic_margin = a.num_or("--bic-margin", fid::FidelityOptions{}.bic_margin);
+  opt.estimate_gusts = !a.flag("--no-gust-estimate");
   opt.threads = std::clamp(static_cast<int>(a.num_or("--threads", 1)), 1, 2);
   std::vector<std::string> files;
   for (const auto& r : split(a.str("--recording"))) {

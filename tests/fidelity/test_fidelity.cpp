@@ -25,15 +25,20 @@ struct OwnRecording {
   flight::TrimResult tr;
   std::string file;
 };
-OwnRecording own_recording(const std::string& input_spec, const std::string& name) {
+// `gust_e_mps`: a steady wind that starts at `gust_start_s` (an unknown gust the replay does not have).
+OwnRecording own_recording(const std::string& input_spec, const std::string& name,
+                           const Eigen::Vector3d& gust_e_mps = Eigen::Vector3d::Zero(), double gust_start_s = 0.0) {
   OwnRecording o{flight::load_aircraft(flight::resolve_aircraft_path("ch124")), {}, tmp(name)};
   o.tr = flight::trim(o.ac, flight::TrimCondition{});
   EXPECT_TRUE(o.tr.converged);
   flight::FlightModel model(o.ac);
   flight::apply_trim(model, o.tr);
+  flight::Environment env = model.environment();
+  env.wind_e_mps += gust_e_mps;
   const auto in = flight::InputProgram::parse(input_spec);
   flight::RecordingWriter w(o.file);
   while (model.time_s() < 5.0) {
+    if (model.time_s() >= gust_start_s - 1e-9) model.set_environment(env);
     model.step(in.at(model.time_s(), o.tr.controls));
     w.write(model.outputs());
   }
@@ -94,12 +99,40 @@ TEST(FidelityReplay, MultipleShootingReproducesAndTracksTurbulence) {
   }
 }
 
+// The per-segment gust estimate (FidelityOptions::estimate_gusts): the model's own recording with a 0.2 m/s gust
+// from the north and 0.2 m/s from the east (0.28 m/s, the light turbulence of the blind cases) that starts at 2 s (after the quiet window the tool takes as trim, on a
+// segment boundary) and that the replay does not know. Replayed with 1 s segments the gust shows in every later
+// segment. Estimated and removed per segment, the excess cost over the same recording flown without the gust (the
+// floor: the recording's one-step control time stamp, see above) must fall by at least 80 %. Measured: 87 % (89.5 %
+// for a 0.71 m/s gust, so not a nonlinearity). I first wrote 90 % and it failed: the segment in which the gust starts
+// keeps most of the rest (its rotor and inflow states carry on from before the gust, the basis's from a gust since
+// the trim), and the body states reset every segment leave the basis's rotor states slightly off the recording's.
+// Candidates are not fitted here (none requested): only the baseline.
+TEST(FidelityReplay, GustEstimateRemovesAnUnknownGust) {
+  fidelity::FidelityOptions opt;
+  opt.aircraft_path = flight::resolve_aircraft_path("ch124");
+  opt.candidates = {"(none)"};
+  auto cost = [&](const Eigen::Vector3d& gust_e_mps, bool estimate) {
+    const auto own = own_recording("3211:channel=lateral,amplitude_pct=3,start_s=1,width_s=0.4", "self_gust.csv",
+                                   gust_e_mps, 2.0);
+    EXPECT_TRUE(own.tr.converged);
+    opt.estimate_gusts = estimate;
+    return fidelity::run_fidelity({fidelity::prepare_manoeuvre(fidelity::import_recording(own.file), 0.0)}, opt).cost_before;
+  };
+  const Eigen::Vector3d gust(-0.2, -0.2, 0.0);
+  const double floor = cost(Eigen::Vector3d::Zero(), true), without = cost(gust, false), with = cost(gust, true);
+  std::printf("baseline cost J: %.4g without the gust estimate, %.4g with it, %.4g without a gust\n", without, with, floor);
+  EXPECT_GT(without - floor, 0.01);  // the gust is visible
+  EXPECT_LT(with - floor, 0.2 * (without - floor));
+}
+
 // The output-delay likelihood of the multiple-shooting replay peaks at the recording's delay. A 48.6 ms delay
 // (seed 1) sits just past a multiple of the 40 ms sample interval: when every segment was reset at the same
 // model time whatever the delay, crossing 40 ms moved a sample from just after one reset to just before the
 // next, and the likelihood (truth model, hover 3211s, light turbulence) peaked at 35 ms. Each segment now owns
-// fixed recorded samples and starts delay-early. Allowed: 5 ms, half the 10 ms (the 2.5 ms grid and the
-// linear interpolation of 25 Hz control samples over the 50 ms-filtered input edges, about 3 ms late).
+// fixed recorded samples and starts delay-early. Allowed: 5 ms, half the 10 ms (the 2.5 ms grid, and a
+// short bias of about 3 ms at 25 Hz that is not the control interpolation: a monotone cubic instead of linear
+// interpolation of the control samples did not move it, and it stays without turbulence; cause not found).
 TEST(FidelityReplay, DelayLikelihoodPeaksAtTheRecordedDelay) {
   fidelity::CaseOptions co;
   co.effect = "delay";

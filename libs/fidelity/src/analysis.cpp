@@ -1,10 +1,12 @@
 // Output-error fitting of the candidates, Cramer-Rao bounds, correlation, BIC ranking and the verdict.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <Eigen/Dense>
 #include <nlopt.hpp>
 #include <thread>
 
@@ -99,7 +101,10 @@ struct Evaluator {
   // Replays every manoeuvre with the resets read at reset_delay_s.
   std::vector<SimRun> replays(const flight::AircraftParams& ac, const std::vector<flight::TrimResult>& trims,
                               const std::vector<Condition>& conds, double reset_delay_s) const {
-    ReplayOptions ro = replay;
+    return replays_with(ac, trims, conds, reset_delay_s, replay);
+  }
+  std::vector<SimRun> replays_with(const flight::AircraftParams& ac, const std::vector<flight::TrimResult>& trims,
+                                   const std::vector<Condition>& conds, double reset_delay_s, ReplayOptions ro) const {
     ro.reset_delay_s = reset_delay_s;
     std::vector<SimRun> runs(ms.size());
     par(ms.size(), [&](std::size_t i) {
@@ -155,7 +160,79 @@ struct Evaluator {
     refine_parabolic(pts, f, 0.0, opt.max_delay_s, h, 5e-4, d_centre < 0 ? 2 : 1);
     return best;
   }
+  // Turbulence as process noise (the filter-error idea, Jategaonkar ch. 5, reduced to what multiple shooting
+  // needs): within each segment the unknown gust is taken as constant, three earth-axis components per segment
+  // and manoeuvre, entering linearly through the baseline's sensitivity to a gust. They are estimated by weighted
+  // linear least squares on each segment's residuals (all channels of the manoeuvre together) and removed before
+  // the likelihood (variable projection: the same basis for every candidate, so the comparison stays fair). An
+  // unmodelled gust otherwise biases the nuisances and the physics: on a pure-delay case (seed 2000) the baseline
+  // preferred inertia 1.073 to the truth's 1.037 by 58 in log-likelihood; with the gusts estimated the truth wins
+  // by 27.
+  struct GustBasis {
+    std::array<Records, 3> s;   // per gust axis: d(residual record)/d(gust, m/s), in normalised units
+    std::vector<double> weight; // per record: 1 / RMS of the baseline residual (the per-record noise level)
+    bool empty() const { return weight.empty(); }
+  };
+  GustBasis gust;
+  static constexpr double kGustStep_mps = 0.3;
+  void build_gust_basis(const flight::AircraftParams& ac, const std::vector<SimRun>& runs, double delay_s) {
+    GustBasis g;
+    std::vector<Condition> conds;
+    const auto trims = trims_for(ac, conds);
+    const Records e0 = residuals(runs, delay_s);
+    for (int a = 0; a < 3; ++a) {
+      ReplayOptions ro = replay;
+      ro.gust_e_mps[a] = kGustStep_mps;
+      const std::vector<SimRun> rg = replays_with(ac, trims, conds, delay_s, ro);
+      const Records eg = residuals(rg, delay_s);
+      for (std::size_t r = 0; r < e0.size(); ++r) {
+        std::vector<double> d(e0[r].size());
+        for (std::size_t k = 0; k < d.size(); ++k) d[k] = -(eg[r][k] - e0[r][k]) / kGustStep_mps;  // d(sim)/d(gust)
+        g.s[a].push_back(std::move(d));
+      }
+    }
+    for (const auto& r : e0) g.weight.push_back(1.0 / std::sqrt(mean_square(r) + 1e-12));
+    gust = std::move(g);
+  }
+  // Removes each segment's least-squares gust response from the residuals (no-op without a basis or segments).
+  void project_gusts(Records& e) const {
+    if (gust.empty() || replay.segment_s <= 0) return;
+    std::size_t r0 = 0;
+    for (const auto& m : ms) {
+      const std::size_t nc = m.outputs.size();
+      const auto& t = m.data.t_s;
+      std::size_t k0 = 0;
+      while (k0 < t.size()) {  // the samples one segment owns: [T_j, T_j+1), T_j = t0 + j segment_s
+        const double seg = std::floor((t[k0] - t.front()) / replay.segment_s + 1e-9);
+        std::size_t k1 = k0;
+        while (k1 < t.size() && std::floor((t[k1] - t.front()) / replay.segment_s + 1e-9) == seg) ++k1;
+        const std::size_t len = k1 - k0;
+        Eigen::MatrixXd A(len * nc, 3);
+        Eigen::VectorXd b(len * nc);
+        for (std::size_t c = 0; c < nc; ++c)
+          for (std::size_t k = 0; k < len; ++k) {
+            const double w = gust.weight[r0 + c];
+            for (int a = 0; a < 3; ++a) A(c * len + k, a) = w * gust.s[a][r0 + c][k0 + k];
+            b(c * len + k) = w * e[r0 + c][k0 + k];
+          }
+        const Eigen::Vector3d g = A.colPivHouseholderQr().solve(b);
+        if (std::getenv("ROTORSIM_FIDELITY_TRACE_GUST"))
+          std::fprintf(stderr, "gust seg %g: %.3f %.3f %.3f (|b| %.3g -> %.3g)\n", seg, g[0], g[1], g[2], b.norm(), (b - A * g).norm());
+        if (g.allFinite())
+          for (std::size_t c = 0; c < nc; ++c)
+            for (std::size_t k = 0; k < len; ++k)
+              for (int a = 0; a < 3; ++a) e[r0 + c][k0 + k] -= g[a] * gust.s[a][r0 + c][k0 + k];
+        k0 = k1;
+      }
+      r0 += nc;
+    }
+  }
   Records residuals(const std::vector<SimRun>& runs, double delay_s) const {
+    Records e = raw_residuals(runs, delay_s);
+    project_gusts(e);
+    return e;
+  }
+  Records raw_residuals(const std::vector<SimRun>& runs, double delay_s) const {
     Records e;
     for (std::size_t i = 0; i < ms.size(); ++i)
       for (const auto& c : ms[i].outputs) {
@@ -252,10 +329,14 @@ double corr(const std::vector<double>& a, const std::vector<double>& b) {
 Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& opt) {
   Verdict v;
   const flight::AircraftParams base = flight::load_aircraft(opt.aircraft_path, opt.overrides);
-  Evaluator ev{ms, opt, opt.replay, {}, {}};
+  Evaluator ev{ms, opt, opt.replay, {}, {}, {}};
 
   // 1. Nuisances first: the output delay (see fit_delay) and the biases (the quiet-window means, removed).
   Evaluator::Fit fb = ev.fit_delay(base);
+  if (opt.estimate_gusts && opt.replay.segment_s > 0) {  // the gust basis at the baseline's delay, then the delay again
+    ev.build_gust_basis(base, fb.runs, fb.delay_s);
+    fb = ev.fit_delay(base);
+  }
   // Effective samples per record from the baseline residuals: the likelihood differences are scaled by
   // n_effective / n before the information criterion (coloured residuals carry fewer independent samples).
   double n_total = 0;

@@ -134,6 +134,11 @@ SimRun replay(const flight::AircraftParams& aircraft, const Manoeuvre& m, const 
   }
   flight::FlightModel model(aircraft);
   flight::apply_trim(model, *trim_result);
+  if (!opt.gust_e_mps.isZero()) {
+    flight::Environment env = model.environment();
+    env.wind_e_mps += opt.gust_e_mps;
+    model.set_environment(env);
+  }
   const auto& all = flight::recording_channels();
   std::vector<const flight::Channel*> get;
   for (const auto& c : m.outputs)

@@ -82,6 +82,9 @@ struct ReplayOptions {
   /// The output delay: the segment owning the samples from T is reset at model time T - reset_delay_s to the
   /// state recorded at T (compare with sim_perturbation at the same delay).
   double reset_delay_s = 0.0;
+  /// A steady wind added to the trim's (earth frame, NED, m/s) after the trim, so the trim is unchanged: the
+  /// replay's sensitivity to a gust (see the gust projection in run_fidelity).
+  Eigen::Vector3d gust_e_mps = Eigen::Vector3d::Zero();
 };
 /// The fidelity fit's default: 1 s multiple-shooting segments (long enough for the initial on- and off-axis
 /// response to a control input to develop, short enough that 0.3 m/s turbulence does not dominate it).
@@ -170,6 +173,9 @@ struct FidelityOptions {
   /// spurious gain on the calibration null and pure-delay cases (seeds 501-502, 510-512: 17.9), which are
   /// distinct from the scoreboard's and the ctest set's seeds (docs/fidelity.md).
   double bic_margin = 20.0;
+  /// Estimate a constant gust per multiple-shooting segment (3 components, linear least squares on the baseline's
+  /// gust sensitivity) and remove its response before the likelihood (docs/fidelity.md, Method 6).
+  bool estimate_gusts = true;
   int threads = 1;                          ///< 1 or 2 workers (trims per speed, replays per manoeuvre; each its own FlightModel)
 };
 struct Verdict {
