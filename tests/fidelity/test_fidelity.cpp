@@ -1,6 +1,7 @@
 // Fidelity tool: import, replay, spectra and cost J (unit level).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -124,6 +125,38 @@ TEST(FidelityReplay, GustEstimateRemovesAnUnknownGust) {
   std::printf("baseline cost J: %.4g without the gust estimate, %.4g with it, %.4g without a gust\n", without, with, floor);
   EXPECT_GT(without - floor, 0.01);  // the gust is visible
   EXPECT_LT(with - floor, 0.2 * (without - floor));
+}
+
+// A nuisance fitted onto its bound is reported as a symptom (Verdict::nuisance_at_bound and a summary line): the
+// model's own collective 3211 flown 15 % lighter than the file says, beyond the mass nuisance's [0.9, 1.1].
+TEST(FidelityVerdict, NuisanceOnItsBoundIsReported) {
+  const std::string path = flight::resolve_aircraft_path("ch124");
+  const auto base = flight::load_aircraft(path);
+  fidelity::Candidate mass;
+  mass.name = "mass";
+  const auto light = fidelity::apply_candidate(path, base, {}, mass, {0.85});
+  const auto tr = flight::trim(light, flight::TrimCondition{});
+  ASSERT_TRUE(tr.converged);
+  flight::FlightModel model(light);
+  flight::apply_trim(model, tr);
+  const auto in = flight::InputProgram::parse("3211:channel=collective,amplitude_pct=3,start_s=1,width_s=0.4");
+  const std::string file = tmp("light.csv");
+  {
+    flight::RecordingWriter w(file);
+    while (model.time_s() < 5.0) {
+      model.step(in.at(model.time_s(), tr.controls));
+      w.write(model.outputs());
+    }
+  }
+  fidelity::FidelityOptions opt;
+  opt.aircraft_path = path;
+  opt.candidates = {"mass"};
+  const auto v = fidelity::run_fidelity({fidelity::prepare_manoeuvre(fidelity::import_recording(file), 0.0)}, opt);
+  ASSERT_EQ(v.null_model, "mass");
+  EXPECT_NEAR(v.nuisance_values.at("mass"), 0.9, 1e-3);
+  EXPECT_EQ(v.nuisance_at_bound, std::vector<std::string>{"mass"});
+  EXPECT_TRUE(std::any_of(v.summary.begin(), v.summary.end(),
+                          [](const std::string& l) { return l.find("mass scale is on its bound") != std::string::npos; }));
 }
 
 // The output-delay likelihood of the multiple-shooting replay peaks at the recording's delay. A 48.6 ms delay

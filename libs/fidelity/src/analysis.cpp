@@ -666,6 +666,21 @@ Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& op
                   wp->band_lo_radps, wp->band_hi_radps);
     v.summary.push_back(buf);
   }
+  // A nuisance on its bound is a symptom, not an estimate: it may be standing in for physics (in a steady hover
+  // near the ground, ground effect looks like a lighter aircraft: the mass scale went to 0.9 in the ctest case 109).
+  for (std::size_t k = 0; k < final_nu.c.size() && k < final_nuisance.size(); ++k) {
+    const CandidateParam& p = final_nu.c[k]->params[0];
+    const double x = final_nuisance[k], tol = 1e-3 * (p.hi - p.lo);
+    if (x <= p.lo + tol || x >= p.hi - tol) {
+      v.nuisance_at_bound.push_back(final_nu.c[k]->name);
+      std::snprintf(buf, sizeof buf,
+                    "The %s scale is on its bound (%.3g, allowed %.3g-%.3g): a weighing or loading error that large is "
+                    "unlikely, so it may be standing in for missing physics; a manoeuvre the nuisance cannot mimic "
+                    "(a change of height or speed, a sweep) would tell.",
+                    final_nu.c[k]->name.c_str(), x, p.lo, p.hi);
+      v.summary.push_back(buf);
+    }
+  }
   if (v.named.empty())
     v.summary.push_back("No new physics: no candidate lowers the information criterion by the margin over the nuisance model (delay, bias, mass or inertia scale).");
   else {

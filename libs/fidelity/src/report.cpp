@@ -52,7 +52,9 @@ std::string verdict_json(const Verdict& v) {
   s << "},\n  \"nuisance\": {";
   first = true;
   for (const auto& [c, x] : v.nuisance_values) s << (first ? "" : ", ") << q(c + "_scale") << ": " << jnum(x), first = false;
-  s << "},\n  \"not_separable\": [";
+  s << "},\n  \"nuisance_at_bound\": [";
+  for (std::size_t i = 0; i < v.nuisance_at_bound.size(); ++i) s << (i ? ", " : "") << q(v.nuisance_at_bound[i]);
+  s << "],\n  \"not_separable\": [";
   for (std::size_t i = 0; i < v.not_separable.size(); ++i)
     s << (i ? ", " : "") << "[" << q(v.not_separable[i].first) << ", " << q(v.not_separable[i].second) << "]";
   s << "],\n  \"separating_manoeuvre\": " << q(v.separating_manoeuvre) << ",\n  \"n_effective\": " << jnum(v.n_effective)

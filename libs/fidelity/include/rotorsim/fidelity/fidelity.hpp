@@ -187,6 +187,7 @@ struct Verdict {
   std::vector<std::pair<std::string, std::string>> not_separable;
   std::string separating_manoeuvre;
   std::map<std::string, double> nuisance_values;  ///< fitted nuisance scales (mass, inertia) in the final model
+  std::vector<std::string> nuisance_at_bound;     ///< nuisances of the final model fitted onto a bound (a symptom)
   std::string null_model = "none";         ///< the no-new-physics model: "none" (delay only), "mass", "inertia" or "mass+inertia"
   std::map<std::string, double> bias;      ///< channel -> recorded quiet mean minus the model's trim value
   double cost_before = 0, cost_after = 0, delay_s = 0, n_effective = 0;
