@@ -212,6 +212,40 @@ TEST(FidelityReplay, DelayLikelihoodPeaksAtTheRecordedDelay) {
   EXPECT_NEAR(best_d, delay_true_s, 0.005);
 }
 
+// The reset reads the recorded state with a local straight-line fit: a ramp exactly, a curvature low by
+// y'' h^2 / 14. At 25 Hz with the default 2.5-sample window (h = 0.1 s), a 2.6 Hz oscillation (the CH-124's
+// regressing lag mode in the body rates) is read about 18 % small at every reset, a 1 Hz one under 3 %. This is
+// the measured cause of most of the lag-damper bias on noise-free recordings (docs/fidelity.md).
+TEST(FidelityReplay, ResetValueReadsARampExactlyAndShrinksFastContent) {
+  std::vector<double> t;
+  for (int i = 0; i < 200; ++i) t.push_back(0.04 * i);
+  std::vector<double> ramp, slow, fast;
+  const double w_slow = 2 * M_PI * 1.0, w_fast = 2 * M_PI * 2.6;
+  for (double ti : t) ramp.push_back(0.3 + 0.7 * ti), slow.push_back(std::sin(w_slow * ti)), fast.push_back(std::sin(w_fast * ti));
+  for (double tq : {1.0, 1.013, 2.5371})
+    for (double window : {2.5, 1.0, 4.0}) EXPECT_NEAR(fidelity::reset_value(t, ramp, tq, window), 0.3 + 0.7 * tq, 1e-12);
+  // Read at many instants: the ratio of the read amplitude to the true one.
+  auto amplitude_ratio = [&](const std::vector<double>& y, double w, double window) {
+    double num = 0, den = 0;
+    for (double tq = 2.0; tq < 6.0; tq += 0.0173) {
+      const double truth = std::sin(w * tq);
+      num += fidelity::reset_value(t, y, tq, window) * truth, den += truth * truth;
+    }
+    return num / den;
+  };
+  const double h = 2.5 * 0.04;
+  const double shrink_fast = 1 - amplitude_ratio(fast, w_fast, 2.5), shrink_slow = 1 - amplitude_ratio(slow, w_slow, 2.5);
+  std::printf("read low: 2.6 Hz %.1f %% (first order %.1f %%), 1 Hz %.1f %% (%.1f %%)\n", 100 * shrink_fast,
+              100 * w_fast * w_fast * h * h / 14, 100 * shrink_slow, 100 * w_slow * w_slow * h * h / 14);
+  EXPECT_GT(shrink_fast, 0.14);
+  EXPECT_LT(shrink_fast, 0.22);
+  EXPECT_LT(shrink_slow, 0.04);
+  EXPECT_NEAR(shrink_slow, w_slow * w_slow * h * h / 14, 0.005);
+  // No smoothing (window <= 1): the samples themselves, linear between them.
+  EXPECT_DOUBLE_EQ(fidelity::reset_value(t, fast, 1.2, 1.0), fast[30]);
+  EXPECT_NEAR(fidelity::reset_value(t, fast, 1.21, 0.0), 0.75 * fast[30] + 0.25 * fast[31], 1e-12);
+}
+
 TEST(FidelitySpectra, FirstOrderLagResponseAndUnitCoherence) {
   // y = x through 1/(tau s + 1), tau = 0.2 s: |H| at 5 rad/s = 1/sqrt(2) (-3.01 dB), phase -45 deg.
   const double dt = 0.01, tau = 0.2;

@@ -28,10 +28,17 @@ double interp_within(const std::vector<double>& t, const std::vector<double>& y,
 double interp(const std::vector<double>& t, const std::vector<double>& y, double tq) {
   return interp_within(t, y, 0, t.size(), tq);
 }
-// Local straight-line fit of y about tq with biweight kernel weights (1 - (dt/h)^2)^2 over |dt| < h, evaluated
-// at tq: the recorded state for a reset, with the sensor noise averaged down, a ramp (a rate building up) kept
-// unbiased, and the value continuous in tq (a delay search must see a smooth likelihood).
-double local_linear(const std::vector<double>& t, const std::vector<double>& y, double tq, double h) {
+double mean_over(const std::vector<double>& t, const std::vector<double>& y, double t1) {
+  double s = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < t.size() && t[i] <= t1; ++i) s += y[i], ++n;
+  return n ? s / n : y.front();
+}
+}  // namespace
+
+double reset_value(const std::vector<double>& t, const std::vector<double>& y, double tq, double window_samples) {
+  if (t.size() < 2 || window_samples <= 1.0) return interp(t, y, tq);
+  const double h = window_samples * (t.back() - t.front()) / static_cast<double>(t.size() - 1);
   const auto lo = std::lower_bound(t.begin(), t.end(), tq - h) - t.begin();
   const auto hi = std::upper_bound(t.begin(), t.end(), tq + h) - t.begin();
   double sw = 0, st = 0, sy = 0, stt = 0, sty = 0;
@@ -44,13 +51,6 @@ double local_linear(const std::vector<double>& t, const std::vector<double>& y, 
   if (hi - lo < 3 || den <= 1e-12 * sw * sw * h * h) return interp(t, y, tq);
   return (sy * stt - st * sty) / den;  // intercept at tq
 }
-double mean_over(const std::vector<double>& t, const std::vector<double>& y, double t1) {
-  double s = 0;
-  int n = 0;
-  for (std::size_t i = 0; i < t.size() && t[i] <= t1; ++i) s += y[i], ++n;
-  return n ? s / n : y.front();
-}
-}  // namespace
 
 bool on_axis(const std::string& input, const std::string& output) {
   static const std::map<std::string, std::vector<std::string>> axis = {
@@ -176,7 +176,6 @@ SimRun replay(const flight::AircraftParams& aircraft, const Manoeuvre& m, const 
     if (m.data.has("theta_deg"))
       resets.push_back({&m.data.at("theta_deg"), m.quiet_mean.at("theta_deg"), M_PI / 180, kEuler + 1, euler_trim.y()});
   }
-  const double smooth_s = 2.5 * (t.back() - t.front()) / (t.size() - 1);  // two samples either side
   // Segment j owns the recorded samples in [T_j, T_j+1), T_j = t0 + j segment_s, so every segment compares the
   // same samples at the same times after its reset whatever the delay. Its model run therefore starts at
   // T_j - delay, from the state recorded at T_j. (Resetting at T_j instead moves a sample from just after one
@@ -195,7 +194,7 @@ SimRun replay(const flight::AircraftParams& aircraft, const Manoeuvre& m, const 
       x_reset = model.state();
       Eigen::Vector3d euler = flight::euler_from_quaternion(x_reset.data());
       for (const auto& r : resets) {
-        const double v = r.trim + r.scale * (local_linear(t, *r.rec, tr + opt.reset_delay_s, smooth_s) - r.rec_ref);
+        const double v = r.trim + r.scale * (reset_value(t, *r.rec, tr + opt.reset_delay_s, opt.reset_window_samples) - r.rec_ref);
         if (r.index == kEuler) euler.x() = v;
         else if (r.index == kEuler + 1) euler.y() = v;
         else x_reset[r.index] = v;

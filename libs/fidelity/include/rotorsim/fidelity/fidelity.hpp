@@ -82,6 +82,11 @@ struct ReplayOptions {
   /// The output delay: the segment owning the samples from T is reset at model time T - reset_delay_s to the
   /// state recorded at T (compare with sim_perturbation at the same delay).
   double reset_delay_s = 0.0;
+  /// Half-width, in sample intervals, of the local straight-line fit that reads each reset state from the
+  /// recording (see reset_value). Wider averages the sensor noise down, but the fit's intercept is biased by the
+  /// signal's curvature, h^2 y'' / 14: at 25 Hz and 2.5 samples a 2.6 Hz oscillation (the CH-124's regressing lag
+  /// mode) is read 19 % small at every reset. <= 1: the recorded value interpolated, no smoothing.
+  double reset_window_samples = 2.5;
   /// A steady wind added to the trim's (earth frame, NED, m/s) after the trim, so the trim is unchanged: the
   /// replay's sensitivity to a gust (see the gust projection in run_fidelity).
   Eigen::Vector3d gust_e_mps = Eigen::Vector3d::Zero();
@@ -96,6 +101,11 @@ inline ReplayOptions segmented_replay(double segment_s = 1.0) {
 /// Replays the recorded control increments (from the quiet-window mean) on the model's trim controls.
 SimRun replay(const flight::AircraftParams& aircraft, const Manoeuvre& m, const ReplayOptions& opt,
               const flight::TrimResult* trim_result = nullptr);
+/// A recorded state at time tq for a reset: the intercept of a straight line fitted to (t, y) with biweight weights
+/// (1 - (dt/h)^2)^2 over |dt| < h, h = window_samples sample intervals (continuous in tq, so a delay search sees a
+/// smooth likelihood; a ramp is read unbiased, a curvature y'' is read y'' h^2 / 14 low). window_samples <= 1, or
+/// fewer than 3 samples in the window: linear interpolation.
+double reset_value(const std::vector<double>& t, const std::vector<double>& y, double tq, double window_samples);
 /// Simulated perturbation at the recording's times shifted by delay_s (sim value at t - delay).
 std::vector<double> sim_perturbation(const SimRun& s, const Manoeuvre& m, const std::string& ch, double delay_s);
 /// Recorded perturbation (recording minus its quiet-window mean: the bias and trim offset removed).
