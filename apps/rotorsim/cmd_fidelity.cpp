@@ -25,8 +25,9 @@ const char* kFidelityUsage = R"(usage: rotorsim fidelity --aircraft NAME|FILE --
   --max-evals N        evaluations per candidate (default 14)
   --bic-margin X       BIC drop a candidate must earn over the null model (default 20)
   --segment-s S        multiple-shooting segment: the measured body states are reset every S s (default 1; 0: open loop)
-  --reset-window H     half-width in samples of the straight-line fit reading each reset state (default 2.5:
-                       noise averaged, fast content read low by its curvature; <= 1: interpolated, no smoothing)
+  --reset-fit F        how each reset state is read from the recording: linear (default; a local straight line,
+                       noise averaged, fast content read low by its curvature) or quadratic (curvature unbiased)
+  --reset-window H     half-width of that fit in samples (default 2.5 linear, 3.5 quadratic; <= 1: interpolated)
   --threads N          1 (default) or 2 worker threads (results identical to 1; test FidelityThreads)
   --no-gust-estimate   do not estimate a constant gust per segment (turbulence left in the residuals)
   --set KEY=VALUE      baseline model override (repeatable)
@@ -60,7 +61,7 @@ std::vector<std::string> split(const std::string& s) {
 int cmd_fidelity(int argc, char** argv) {
   Args a(argc, argv, 2,
          {"--aircraft", "--recording", "--mapping", "--trim-speed-kt", "--height-agl-m", "--candidates", "--out",
-          "--max-evals", "--bic-margin", "--threads", "--segment-s", "--reset-window", "--set"},
+          "--max-evals", "--bic-margin", "--threads", "--segment-s", "--reset-window", "--reset-fit", "--set"},
          {"--help", "--no-gust-estimate"});
   if (a.flag("--help")) {
     std::cout << kFidelityUsage;
@@ -74,7 +75,13 @@ int cmd_fidelity(int argc, char** argv) {
   opt.replay.height_agl_m = a.num_or("--height-agl-m", 1000.0);
   opt.replay.segment_s = a.num_or("--segment-s", 1.0);
   if (opt.replay.segment_s < 0) throw UsageError("--segment-s must be >= 0 (0: one open-loop replay)");
-  opt.replay.reset_window_samples = a.num_or("--reset-window", fid::ReplayOptions{}.reset_window_samples);
+  if (a.has("--reset-fit")) {
+    const std::string fit = a.str("--reset-fit");
+    if (fit != "linear" && fit != "quadratic") throw UsageError("--reset-fit must be linear or quadratic, not '" + fit + "'");
+    opt.replay.reset_fit_degree = fit == "linear" ? 1 : 2;
+  }
+  opt.replay.reset_window_samples =
+      a.num_or("--reset-window", opt.replay.reset_fit_degree == 2 ? 3.5 : fid::ReplayOptions{}.reset_window_samples);
   if (!(opt.replay.reset_window_samples >= 0)) throw UsageError("--reset-window must be >= 0 (samples; <= 1: no smoothing)");
   opt.max_evaluations = static_cast<int>(a.num_or("--max-evals", 14));
   opt.bic_margin = a.num_or("--bic-margin", fid::FidelityOptions{}.bic_margin);

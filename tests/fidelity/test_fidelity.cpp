@@ -241,6 +241,18 @@ TEST(FidelityReplay, ResetValueReadsARampExactlyAndShrinksFastContent) {
   EXPECT_LT(shrink_fast, 0.22);
   EXPECT_LT(shrink_slow, 0.04);
   EXPECT_NEAR(shrink_slow, w_slow * w_slow * h * h / 14, 0.005);
+  // The local quadratic over 3.5 samples reads a parabola exactly and the fast oscillation nearly unbiased.
+  std::vector<double> parabola;
+  for (double ti : t) parabola.push_back(1.0 - 0.5 * ti + 0.8 * ti * ti);
+  for (double tq : {1.0, 1.013, 2.5371})
+    EXPECT_NEAR(fidelity::reset_value(t, parabola, tq, 3.5, 2), 1.0 - 0.5 * tq + 0.8 * tq * tq, 1e-10);
+  double num = 0, den = 0;
+  for (double tq = 2.0; tq < 6.0; tq += 0.0173) {
+    const double truth = std::sin(w_fast * tq);
+    num += fidelity::reset_value(t, fast, tq, 3.5, 2) * truth, den += truth * truth;
+  }
+  std::printf("local quadratic over 3.5 samples: 2.6 Hz read %.1f %% low\n", 100 * (1 - num / den));
+  EXPECT_LT(1 - num / den, 0.05);
   // No smoothing (window <= 1): the samples themselves, linear between them.
   EXPECT_DOUBLE_EQ(fidelity::reset_value(t, fast, 1.2, 1.0), fast[30]);
   EXPECT_NEAR(fidelity::reset_value(t, fast, 1.21, 0.0), 0.75 * fast[30] + 0.25 * fast[31], 1e-12);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <Eigen/Dense>
+
 #include "rotorsim/fidelity/fidelity.hpp"
 #include "rotorsim/flight/airframe.hpp"
 #include "rotorsim/flight/flight_model.hpp"
@@ -36,11 +38,22 @@ double mean_over(const std::vector<double>& t, const std::vector<double>& y, dou
 }
 }  // namespace
 
-double reset_value(const std::vector<double>& t, const std::vector<double>& y, double tq, double window_samples) {
+double reset_value(const std::vector<double>& t, const std::vector<double>& y, double tq, double window_samples, int degree) {
   if (t.size() < 2 || window_samples <= 1.0) return interp(t, y, tq);
   const double h = window_samples * (t.back() - t.front()) / static_cast<double>(t.size() - 1);
   const auto lo = std::lower_bound(t.begin(), t.end(), tq - h) - t.begin();
   const auto hi = std::upper_bound(t.begin(), t.end(), tq + h) - t.begin();
+  if (degree == 2 && hi - lo >= 4) {  // local quadratic, in u = dt / h for conditioning
+    Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    for (auto i = lo; i < hi; ++i) {
+      const double u = (t[i] - tq) / h, k = (1.0 - u * u) * (1.0 - u * u);
+      const Eigen::Vector3d x(1.0, u, u * u);
+      a += k * x * x.transpose(), b += k * y[i] * x;
+    }
+    const Eigen::Vector3d c = a.ldlt().solve(b);
+    if (c.allFinite()) return c[0];
+  }
   double sw = 0, st = 0, sy = 0, stt = 0, sty = 0;
   for (auto i = lo; i < hi; ++i) {
     const double dt = t[i] - tq, a = 1.0 - (dt / h) * (dt / h);
@@ -194,7 +207,7 @@ SimRun replay(const flight::AircraftParams& aircraft, const Manoeuvre& m, const 
       x_reset = model.state();
       Eigen::Vector3d euler = flight::euler_from_quaternion(x_reset.data());
       for (const auto& r : resets) {
-        const double v = r.trim + r.scale * (reset_value(t, *r.rec, tr + opt.reset_delay_s, opt.reset_window_samples) - r.rec_ref);
+        const double v = r.trim + r.scale * (reset_value(t, *r.rec, tr + opt.reset_delay_s, opt.reset_window_samples, opt.reset_fit_degree) - r.rec_ref);
         if (r.index == kEuler) euler.x() = v;
         else if (r.index == kEuler + 1) euler.y() = v;
         else x_reset[r.index] = v;

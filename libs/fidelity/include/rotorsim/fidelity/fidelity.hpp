@@ -87,6 +87,9 @@ struct ReplayOptions {
   /// signal's curvature, h^2 y'' / 14: at 25 Hz and 2.5 samples a 2.6 Hz oscillation (the CH-124's regressing lag
   /// mode) is read 19 % small at every reset. <= 1: the recorded value interpolated, no smoothing.
   double reset_window_samples = 2.5;
+  /// 1: straight line (the default); 2: local quadratic, which reads a curvature unbiased (over 3.5 samples it
+  /// reads the 2.6 Hz oscillation 3 % low with 20 % more noise than the straight line over 2.5).
+  int reset_fit_degree = 1;
   /// A steady wind added to the trim's (earth frame, NED, m/s) after the trim, so the trim is unchanged: the
   /// replay's sensitivity to a gust (see the gust projection in run_fidelity).
   Eigen::Vector3d gust_e_mps = Eigen::Vector3d::Zero();
@@ -101,11 +104,13 @@ inline ReplayOptions segmented_replay(double segment_s = 1.0) {
 /// Replays the recorded control increments (from the quiet-window mean) on the model's trim controls.
 SimRun replay(const flight::AircraftParams& aircraft, const Manoeuvre& m, const ReplayOptions& opt,
               const flight::TrimResult* trim_result = nullptr);
-/// A recorded state at time tq for a reset: the intercept of a straight line fitted to (t, y) with biweight weights
-/// (1 - (dt/h)^2)^2 over |dt| < h, h = window_samples sample intervals (continuous in tq, so a delay search sees a
-/// smooth likelihood; a ramp is read unbiased, a curvature y'' is read y'' h^2 / 14 low). window_samples <= 1, or
-/// fewer than 3 samples in the window: linear interpolation.
-double reset_value(const std::vector<double>& t, const std::vector<double>& y, double tq, double window_samples);
+/// A recorded state at time tq for a reset: the intercept of a straight line (degree 1) or a parabola (degree 2)
+/// fitted to (t, y) with biweight weights (1 - (dt/h)^2)^2 over |dt| < h, h = window_samples sample intervals
+/// (continuous in tq, so a delay search sees a smooth likelihood). The line reads a ramp unbiased and a curvature
+/// y'' low by y'' h^2 / 14; the parabola reads a curvature unbiased. window_samples <= 1, or too few samples in the
+/// window: linear interpolation.
+double reset_value(const std::vector<double>& t, const std::vector<double>& y, double tq, double window_samples,
+                   int degree = 1);
 /// Simulated perturbation at the recording's times shifted by delay_s (sim value at t - delay).
 std::vector<double> sim_perturbation(const SimRun& s, const Manoeuvre& m, const std::string& ch, double delay_s);
 /// Recorded perturbation (recording minus its quiet-window mean: the bias and trim offset removed).
