@@ -85,7 +85,7 @@ struct ReplayOptions {
   /// Half-width, in sample intervals, of the local straight-line fit that reads each reset state from the
   /// recording (see reset_value). Wider averages the sensor noise down, but the fit's intercept is biased by the
   /// signal's curvature, h^2 y'' / 14: at 25 Hz and 2.5 samples a 2.6 Hz oscillation (the CH-124's regressing lag
-  /// mode) is read 19 % small at every reset. <= 1: the recorded value interpolated, no smoothing.
+  /// mode) is read about 18 % small at every reset. <= 1: the recorded value interpolated, no smoothing.
   double reset_window_samples = 2.5;
   /// 1: straight line (the default); 2: local quadratic, which reads a curvature unbiased (over 3.5 samples it
   /// reads the 2.6 Hz oscillation 3 % low with 20 % more noise than the straight line over 2.5).
@@ -107,8 +107,8 @@ SimRun replay(const flight::AircraftParams& aircraft, const Manoeuvre& m, const 
 /// A recorded state at time tq for a reset: the intercept of a straight line (degree 1) or a parabola (degree 2)
 /// fitted to (t, y) with biweight weights (1 - (dt/h)^2)^2 over |dt| < h, h = window_samples sample intervals
 /// (continuous in tq, so a delay search sees a smooth likelihood). The line reads a ramp unbiased and a curvature
-/// y'' low by y'' h^2 / 14; the parabola reads a curvature unbiased. window_samples <= 1, or too few samples in the
-/// window: linear interpolation.
+/// y'' low by y'' h^2 / 14; the parabola reads a curvature unbiased. window_samples <= 1, or fewer than 3 samples
+/// in the window: linear interpolation; a parabola with fewer than 4: the straight line.
 double reset_value(const std::vector<double>& t, const std::vector<double>& y, double tq, double window_samples,
                    int degree = 1);
 /// Simulated perturbation at the recording's times shifted by delay_s (sim value at t - delay).
