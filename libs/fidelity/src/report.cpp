@@ -86,7 +86,9 @@ void write_report(const std::string& dir, const std::vector<Manoeuvre>& ms, cons
   for (std::size_t i = 0; i < ms.size(); ++i) {
     const auto& m = ms[i];
     if (!v.baseline_runs[i].ok || !v.improved_runs[i].ok) continue;
-    const std::string stem = "m" + std::to_string(i);
+    // Built by appending: GCC 12 warns falsely (-Wrestrict, GCC bug 105329) on "m" + std::to_string(i).
+    std::string stem = "m";
+    stem += std::to_string(i);
     std::ofstream f(dir + "/" + stem + "_time.csv");
     f << "t_s";
     for (const auto& c : m.outputs) f << "," << c << "_rec," << c << "_base," << c << "_improved";
