@@ -28,6 +28,8 @@ const char* kFidelityUsage = R"(usage: rotorsim fidelity --aircraft NAME|FILE --
   --reset-fit F        how each reset state is read from the recording: linear (default; a local straight line,
                        noise averaged, fast content read low by its curvature) or quadratic (curvature unbiased)
   --reset-window H     half-width of that fit in samples (default 2.5 linear, 3.5 quadratic; <= 1: interpolated)
+  --nuisance-start S   where each physical candidate's mass and inertia scales start: own (default; each
+                       nuisance's own fit) or joint (the joint mass+inertia fit)
   --threads N          1 (default) or 2 worker threads (results identical to 1; test FidelityThreads)
   --no-gust-estimate   do not estimate a constant gust per segment (turbulence left in the residuals)
   --set KEY=VALUE      baseline model override (repeatable)
@@ -61,7 +63,7 @@ std::vector<std::string> split(const std::string& s) {
 int cmd_fidelity(int argc, char** argv) {
   Args a(argc, argv, 2,
          {"--aircraft", "--recording", "--mapping", "--trim-speed-kt", "--height-agl-m", "--candidates", "--out",
-          "--max-evals", "--bic-margin", "--threads", "--segment-s", "--reset-window", "--reset-fit", "--set"},
+          "--max-evals", "--bic-margin", "--threads", "--segment-s", "--reset-window", "--reset-fit", "--nuisance-start", "--set"},
          {"--help", "--no-gust-estimate"});
   if (a.flag("--help")) {
     std::cout << kFidelityUsage;
@@ -83,6 +85,11 @@ int cmd_fidelity(int argc, char** argv) {
   opt.replay.reset_window_samples =
       a.num_or("--reset-window", opt.replay.reset_fit_degree == 2 ? 3.5 : fid::ReplayOptions{}.reset_window_samples);
   if (!(opt.replay.reset_window_samples >= 0)) throw UsageError("--reset-window must be >= 0 (samples; <= 1: no smoothing)");
+  if (a.has("--nuisance-start")) {
+    const std::string st = a.str("--nuisance-start");
+    if (st != "own" && st != "joint") throw UsageError("--nuisance-start must be own or joint, not '" + st + "'");
+    opt.nuisances_from_joint_fit = st == "joint";
+  }
   opt.max_evaluations = static_cast<int>(a.num_or("--max-evals", 14));
   opt.bic_margin = a.num_or("--bic-margin", fid::FidelityOptions{}.bic_margin);
   opt.estimate_gusts = !a.flag("--no-gust-estimate");

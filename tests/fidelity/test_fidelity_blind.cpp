@@ -129,6 +129,18 @@ void score_effect_case(const Scored& s, bool named_holds, bool parameter_holds, 
     EXPECT_TRUE(f->values.empty());
   }
   const bool parameter = f->values.size() == 1 && std::abs(f->values[0] - s.truth.value) <= bound_for(s.truth);
+  // A named effect's joint Cramer-Rao sigma (delay and nuisances free too) is finite and never below the
+  // parameter-alone sigma (a diagonal element of an inverse Fisher matrix bounds 1 / the Fisher diagonal).
+  if (named && !f->values.empty()) {
+    ASSERT_EQ(f->sigma_joint.size(), 1u);
+    ASSERT_EQ(f->sigma.size(), 1u);
+    EXPECT_TRUE(std::isfinite(f->sigma_joint[0]));
+    EXPECT_GE(f->sigma_joint[0], f->sigma[0] * (1 - 1e-9));
+    EXPECT_TRUE(f->correlation_joint.count("delay_s"));
+    for (const auto& [who, r] : f->correlation_joint) EXPECT_LE(std::abs(r), 1.0 + 1e-9) << who;
+    std::printf("  %s sigma %.4g alone, %.4g with the delay and nuisances free; correlation with the delay %.2f\n",
+                s.truth.parameter.c_str(), f->sigma[0], f->sigma_joint[0], f->correlation_joint.at("delay_s"));
+  }
   const std::string who = s.verdict.named.empty() ? "no new physics" : s.verdict.named.front();
   if (named_holds) {
     EXPECT_TRUE(named) << "concealed " << s.truth.effect << ", named " << who;

@@ -385,17 +385,28 @@ Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& op
     std::vector<const Candidate*> c;
     std::vector<double> x;
   };
+  // The aircraft with candidate c at x and the nuisances nu.c at xn.
+  auto model_of = [&](const Candidate& c, const Nuisances& nu, const std::vector<double>& x,
+                      const std::vector<double>& xn) {
+    std::vector<config::Override> o = opt.overrides;
+    for (std::size_t k = 0; k < nu.c.size(); ++k)
+      for (auto& e : candidate_overrides(base, *nu.c[k], {xn[k]})) o.push_back(e);
+    return apply_candidate(opt.aircraft_path, base, o, c, x);
+  };
+  // The gust-projected residuals of candidate c at (x, xn) with the output delay d.
+  auto residuals_at = [&](const Candidate& c, const Nuisances& nu, const std::vector<double>& x,
+                          const std::vector<double>& xn, double d) {
+    std::vector<Condition> conds;
+    const flight::AircraftParams ac = model_of(c, nu, x, xn);
+    const auto trims = ev.trims_for(ac, conds);
+    return ev.residuals(ev.replays(ac, trims, conds, d), d);
+  };
   auto fit_one = [&](const Candidate& c, const Nuisances& nu, const Records& e_ref, bool refit_switch = false) {
     CandidateFit f;
     f.candidate = c;
     double best_nll = 1e300, best_d = 0;
     std::vector<SimRun> runs_best;
-    auto model = [&](const std::vector<double>& x, const std::vector<double>& xn) {
-      std::vector<config::Override> o = opt.overrides;
-      for (std::size_t k = 0; k < nu.c.size(); ++k)
-        for (auto& e : candidate_overrides(base, *nu.c[k], {xn[k]})) o.push_back(e);
-      return apply_candidate(opt.aircraft_path, base, o, c, x);
-    };
+    auto model = [&](const std::vector<double>& x, const std::vector<double>& xn) { return model_of(c, nu, x, xn); };
     std::map<std::vector<double>, double> seen;  // (parameter, nuisances) -> nll: the subplex restarts on its start
     auto eval = [&](const std::vector<double>& x, const std::vector<double>& xn) {
       std::vector<double> key = x;
@@ -489,12 +500,7 @@ Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& op
       const CandidateParam& p = c.params[0];
       const double u = p.to_search(f.values[0]), h = 0.02 * (p.to_search(p.hi) - p.to_search(p.lo));
       const double xp = p.from_search(std::min(p.to_search(p.hi), u + h)), xm = p.from_search(std::max(p.to_search(p.lo), u - h));
-      auto at = [&](double x) {
-        std::vector<Condition> conds;
-        const flight::AircraftParams ac = model({x}, f.nuisance_values);
-        const auto trims = ev.trims_for(ac, conds);
-        return ev.residuals(ev.replays(ac, trims, conds, best_d), best_d);
-      };
+      auto at = [&](double x) { return residuals_at(c, nu, {x}, f.nuisance_values, best_d); };
       const Records ep = at(xp), em = at(xm);
       double info = 0;
       for (std::size_t r = 0; r < ef.size(); ++r) {
@@ -552,6 +558,7 @@ Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& op
       null_bic = f.bic, null_delay = f.delay_s, null_cost = f.cost, null_name = f.candidate.name;
       null_runs = best_runs[f.candidate.name];
     }
+  Nuisances joint_nu;  // the joint mass+inertia fit, when there is one
   if (nuisance_lib.size() >= 2) {
     Nuisances all;
     for (const Candidate* c : nuisance_lib)
@@ -562,6 +569,7 @@ Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& op
     const int k = 1 + static_cast<int>(all.c.size());
     f.bic = bic(f.nll, k);
     f.note = "mass " + std::to_string(f.nuisance_values.at(0)) + ", inertia " + std::to_string(f.nuisance_values.at(1));
+    joint_nu = {all.c, f.nuisance_values};
     v.fits.push_back(f);
     if (f.bic < null_bic) {
       null_nu = {all.c, f.nuisance_values};
@@ -573,7 +581,9 @@ Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& op
   // Each physical candidate is fitted with every nuisance (the recording's mass and inertia errors are unknown;
   // which nuisance the null model kept says little about which one a candidate's fit needs), starting from the
   // nuisances' own estimates; its BIC counts them all.
-  Nuisances cand_nu = null_nu;
+  // Or (opt.nuisances_from_joint_fit) from the joint fit: a single-nuisance null model plus the other nuisance at
+  // its own estimate is a point no fit chose, and worse than the null model on some cases (rigging seed 7006).
+  Nuisances cand_nu = opt.nuisances_from_joint_fit && !joint_nu.c.empty() ? joint_nu : null_nu;
   for (const Candidate* c : nuisance_lib)
     if (std::find(cand_nu.c.begin(), cand_nu.c.end(), c) == cand_nu.c.end())
       for (const auto& f : v.fits)
@@ -624,6 +634,66 @@ Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& op
                                  f->candidate.name + ": " + f->candidate.separating_manoeuvre;
       }
     }
+  }
+  // The named effect's Cramer-Rao bound with everything fitted alongside it free: its parameter, the output delay
+  // and the nuisance scales (central differences, one-sided on a bound). The parameter-alone sigma ignores that
+  // the delay and the nuisances can take up part of the effect (on the scoreboard the aero-lag estimates scattered
+  // about twice that sigma: docs/fidelity.md).
+  for (auto& f : v.fits) {
+    if (v.named.empty() || f.candidate.name != v.named.front() || f.candidate.params.empty()) continue;
+    const Candidate& c = f.candidate;
+    const Records ef = ev.residuals(best_runs[c.name], f.delay_s);
+    std::vector<Records> g;  // per free quantity: d(residual)/d(quantity)
+    std::vector<std::string> names;
+    auto column = [&](const Records& ep, const Records& em, double h) {
+      Records d = ep;
+      for (std::size_t r = 0; r < d.size(); ++r)
+        for (std::size_t k = 0; k < d[r].size(); ++k) d[r][k] = (ep[r][k] - em[r][k]) / h;
+      g.push_back(std::move(d));
+    };
+    {
+      const CandidateParam& p = c.params[0];
+      const double u = p.to_search(f.values[0]), h = 0.02 * (p.to_search(p.hi) - p.to_search(p.lo));
+      const double xp = p.from_search(std::min(p.to_search(p.hi), u + h)), xm = p.from_search(std::max(p.to_search(p.lo), u - h));
+      column(residuals_at(c, cand_nu, {xp}, f.nuisance_values, f.delay_s),
+             residuals_at(c, cand_nu, {xm}, f.nuisance_values, f.delay_s), xp - xm);
+      names.push_back(p.name);
+    }
+    {
+      const double hd = 0.0025, dp = std::min(opt.max_delay_s, f.delay_s + hd), dm = std::max(0.0, f.delay_s - hd);
+      column(residuals_at(c, cand_nu, f.values, f.nuisance_values, dp),
+             residuals_at(c, cand_nu, f.values, f.nuisance_values, dm), dp - dm);
+      names.push_back("delay_s");
+    }
+    for (std::size_t k = 0; k < cand_nu.c.size() && k < f.nuisance_values.size(); ++k) {
+      const CandidateParam& pn = cand_nu.c[k]->params[0];
+      std::vector<double> xp = f.nuisance_values, xm = f.nuisance_values;
+      xp[k] = std::min(pn.hi, xp[k] + 0.01), xm[k] = std::max(pn.lo, xm[k] - 0.01);
+      column(residuals_at(c, cand_nu, f.values, xp, f.delay_s), residuals_at(c, cand_nu, f.values, xm, f.delay_s),
+             xp[k] - xm[k]);
+      names.push_back(cand_nu.c[k]->name);
+    }
+    // Fisher information, weighted per record as the parameter-alone sigma (1 / s_r^2, n_eff,r / n_r).
+    const int n = static_cast<int>(g.size());
+    Eigen::MatrixXd fisher = Eigen::MatrixXd::Zero(n, n);
+    for (std::size_t r = 0; r < ef.size(); ++r) {
+      const double w = ev.n_eff[r] / ef[r].size() / std::max(1e-12, Evaluator::mean_square(ef[r]));
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j <= i; ++j) {
+          double s_ij = 0;
+          for (std::size_t k = 0; k < ef[r].size(); ++k) s_ij += g[i][r][k] * g[j][r][k];
+          fisher(i, j) += w * s_ij;
+        }
+    }
+    fisher = fisher.selfadjointView<Eigen::Lower>();
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(fisher);
+    if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 0)) {
+      f.sigma_joint = {INFINITY};
+      continue;
+    }
+    const Eigen::MatrixXd cov = ldlt.solve(Eigen::MatrixXd::Identity(n, n));
+    f.sigma_joint = {std::sqrt(cov(0, 0))};
+    for (int i = 1; i < n; ++i) f.correlation_joint[names[i]] = cov(0, i) / std::sqrt(cov(0, 0) * cov(i, i));
   }
   const Nuisances& final_nu = v.named.empty() ? null_nu : cand_nu;
   for (std::size_t k = 0; k < final_nu.c.size() && k < final_nuisance.size(); ++k)

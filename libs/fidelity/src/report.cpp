@@ -40,9 +40,18 @@ std::string verdict_json(const Verdict& v) {
     s << (i ? ", " : "") << "{\"name\": " << q(v.named[i]) << ", \"parameters\": {";
     for (std::size_t k = 0; k < f->candidate.params.size(); ++k)
       s << (k ? ", " : "") << q(f->candidate.params[k].name) << ": " << jnum(f->values[k]);
+    // "uncertainty": the Cramer-Rao sd with the delay and the nuisances free too (the honest one); the
+    // parameter-alone sd and the correlations with the delay and nuisances alongside.
     s << "}, \"uncertainty\": {";
     for (std::size_t k = 0; k < f->candidate.params.size(); ++k)
+      s << (k ? ", " : "") << q(f->candidate.params[k].name) << ": "
+        << jnum(k < f->sigma_joint.size() ? f->sigma_joint[k] : k < f->sigma.size() ? f->sigma[k] : NAN);
+    s << "}, \"uncertainty_parameter_alone\": {";
+    for (std::size_t k = 0; k < f->candidate.params.size(); ++k)
       s << (k ? ", " : "") << q(f->candidate.params[k].name) << ": " << jnum(k < f->sigma.size() ? f->sigma[k] : NAN);
+    s << "}, \"correlation\": {";
+    bool first_c = true;
+    for (const auto& [who, r] : f->correlation_joint) s << (first_c ? "" : ", ") << q(who) << ": " << jnum(r), first_c = false;
     s << "}}";
   }
   s << "],\n  \"cost_before\": " << jnum(v.cost_before) << ",\n  \"cost_after\": " << jnum(v.cost_after)
@@ -179,8 +188,17 @@ if keys:
   else r << "**Named effect: " << v.named[0] << "**";
   r << " Cost J_time (mean squared normalised residual) " << jnum(v.cost_before) << " -> " << jnum(v.cost_after)
     << "; delay " << jnum(v.delay_s * 1000) << " ms; effective independent samples " << jnum(v.n_effective) << ".\n\n";
+  if (const CandidateFit* f = v.named.empty() ? nullptr : fit_of(v, v.named[0]);
+      f && !f->candidate.params.empty() && !f->sigma_joint.empty()) {
+    r << "- " << f->candidate.params[0].name << " = " << jnum(f->values[0]) << ", Cramer-Rao sigma "
+      << jnum(f->sigma_joint[0]) << " with the delay and the nuisances free (" << jnum(f->sigma.empty() ? NAN : f->sigma[0])
+      << " with the parameter alone free); correlation with";
+    bool first = true;
+    for (const auto& [who, c] : f->correlation_joint) r << (first ? " " : ", ") << who << " " << jnum(c), first = false;
+    r << ".\n";
+  }
   for (const auto& [a, b] : v.not_separable) r << "- Not separable: " << a << " and " << b << ". Separating manoeuvre: " << v.separating_manoeuvre << "\n";
-  r << "\n## Candidates\n\n| candidate | status | parameter | estimate | CR sigma | cost | reduction % | BIC | delay ms |\n|---|---|---|---|---|---|---|---|---|\n";
+  r << "\n## Candidates\n\n| candidate | status | parameter | estimate | CR sigma (parameter alone) | cost | reduction % | BIC | delay ms |\n|---|---|---|---|---|---|---|---|---|\n";
   r << "| baseline (delay only) | fitted | | | | " << jnum(v.baseline.cost) << " | 0 | " << jnum(v.baseline.bic) << " | " << jnum(v.baseline.delay_s * 1000) << " |\n";
   for (const auto& f : v.fits) {
     r << "| " << f.candidate.name << (f.candidate.nuisance ? " (nuisance)" : "") << " | " << (f.fitted ? "fitted" : f.note) << " | ";

@@ -168,7 +168,12 @@ struct CandidateFit {
   Candidate candidate;
   bool fitted = false;
   std::string note;
-  std::vector<double> values, sigma;  ///< estimates and Cramer-Rao standard deviations
+  std::vector<double> values, sigma;  ///< estimates and Cramer-Rao standard deviations (the parameter alone free)
+  /// Named effects only: the Cramer-Rao standard deviations with the output delay and the nuisance scales free too
+  /// (the square roots of the diagonal of the inverse Fisher matrix; never below `sigma`), and the parameter's
+  /// correlation with each of them ("delay_s", "mass", "inertia") from the same matrix.
+  std::vector<double> sigma_joint;
+  std::map<std::string, double> correlation_joint;
   std::vector<double> nuisance_values;  ///< the null model's nuisance scales, refitted with it
   double delay_s = 0;
   double cost = 0;                ///< mean squared normalised residual J (every sample of every compared channel)
@@ -191,6 +196,10 @@ struct FidelityOptions {
   /// Estimate a constant gust per multiple-shooting segment (3 components, linear least squares on the baseline's
   /// gust sensitivity) and remove its response before the likelihood (docs/fidelity.md, Method 6).
   bool estimate_gusts = true;
+  /// Where each physical candidate's nuisances (mass and inertia scales) start: false (default) each nuisance at
+  /// its own single fit; true: at the joint mass+inertia fit (the best point of the candidate's nuisance space, so
+  /// the candidate's grid at its neutral value is that fit; docs/fidelity.md, "Where a candidate's nuisances start").
+  bool nuisances_from_joint_fit = false;
   int threads = 1;                          ///< 1 or 2 workers (trims per speed, replays per manoeuvre; each its own FlightModel)
 };
 struct Verdict {
