@@ -637,8 +637,8 @@ Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& op
   }
   // The named effect's Cramer-Rao bound with everything fitted alongside it free: its parameter, the output delay
   // and the nuisance scales (central differences, one-sided on a bound). The parameter-alone sigma ignores that
-  // the delay and the nuisances can take up part of the effect (on the scoreboard the aero-lag estimates scattered
-  // about twice that sigma: docs/fidelity.md).
+  // the delay and the nuisances can take up part of the effect. Measured: 5-10 % wider only, so it does not explain
+  // the aero-lag scatter of about twice that sigma on the scoreboard (mostly turbulence: docs/fidelity.md).
   for (auto& f : v.fits) {
     if (v.named.empty() || f.candidate.name != v.named.front() || f.candidate.params.empty()) continue;
     const Candidate& c = f.candidate;

@@ -198,7 +198,7 @@ struct FidelityOptions {
   bool estimate_gusts = true;
   /// Where each physical candidate's nuisances (mass and inertia scales) start: false (default) each nuisance at
   /// its own single fit; true: at the joint mass+inertia fit (the best point of the candidate's nuisance space, so
-  /// the candidate's grid at its neutral value is that fit; docs/fidelity.md, "Where a candidate's nuisances start").
+  /// the candidate's grid at its neutral value is that fit; docs/fidelity.md, "Rigging seed 7006 and where a candidate's nuisances start").
   bool nuisances_from_joint_fit = false;
   int threads = 1;                          ///< 1 or 2 workers (trims per speed, replays per manoeuvre; each its own FlightModel)
 };
