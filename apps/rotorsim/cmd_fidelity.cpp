@@ -32,6 +32,7 @@ const char* kFidelityUsage = R"(usage: rotorsim fidelity --aircraft NAME|FILE --
                        nuisance's own fit) or joint (the joint mass+inertia fit)
   --threads N          1 (default) or 2 worker threads (results identical to 1; test FidelityThreads)
   --no-gust-estimate   do not estimate a constant gust per segment (turbulence left in the residuals)
+  --no-reset-error-estimate  do not estimate each segment's initial-state errors (body, cyclic lag and flap, inflow)
   --set KEY=VALUE      baseline model override (repeatable)
 )";
 const char* kCaseUsage = R"(usage: rotorsim fidelity-case --out DIR --truth FILE [options]
@@ -64,7 +65,7 @@ int cmd_fidelity(int argc, char** argv) {
   Args a(argc, argv, 2,
          {"--aircraft", "--recording", "--mapping", "--trim-speed-kt", "--height-agl-m", "--candidates", "--out",
           "--max-evals", "--bic-margin", "--threads", "--segment-s", "--reset-window", "--reset-fit", "--nuisance-start", "--set"},
-         {"--help", "--no-gust-estimate"});
+         {"--help", "--no-gust-estimate", "--no-reset-error-estimate"});
   if (a.flag("--help")) {
     std::cout << kFidelityUsage;
     return 0;
@@ -93,6 +94,7 @@ int cmd_fidelity(int argc, char** argv) {
   opt.max_evaluations = static_cast<int>(a.num_or("--max-evals", 14));
   opt.bic_margin = a.num_or("--bic-margin", fid::FidelityOptions{}.bic_margin);
   opt.estimate_gusts = !a.flag("--no-gust-estimate");
+  opt.estimate_reset_errors = opt.estimate_gusts && !a.flag("--no-reset-error-estimate");
   opt.threads = std::clamp(static_cast<int>(a.num_or("--threads", 1)), 1, 2);
   std::vector<std::string> files;
   for (const auto& r : split(a.str("--recording"))) {

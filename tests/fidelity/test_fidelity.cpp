@@ -105,7 +105,8 @@ TEST(FidelityReplay, MultipleShootingReproducesAndTracksTurbulence) {
 // segment boundary) and that the replay does not know. Replayed with 1 s segments the gust shows in every later
 // segment. Estimated and removed per segment, the excess cost over the same recording flown without the gust (the
 // floor: the recording's one-step control time stamp, see above) must fall by at least 80 %. Measured: 87 % (89.5 %
-// for a 0.71 m/s gust, so not a nonlinearity). I first wrote 90 % and it failed: the segment in which the gust starts
+// for a 0.71 m/s gust, so not a nonlinearity) with the gust alone; 90.5 % with the reset-error estimate (the
+// default since 2026-12-17), which also lowers the floor (0.0008 against 0.0017). I first wrote 90 % and it failed: the segment in which the gust starts
 // keeps most of the rest (its rotor and inflow states carry on from before the gust, the basis's from a gust since
 // the trim), and the body states reset every segment leave the basis's rotor states slightly off the recording's.
 // Candidates are not fitted here (none requested): only the baseline.
@@ -125,6 +126,34 @@ TEST(FidelityReplay, GustEstimateRemovesAnUnknownGust) {
   std::printf("baseline cost J: %.4g without the gust estimate, %.4g with it, %.4g without a gust\n", without, with, floor);
   EXPECT_GT(without - floor, 0.01);  // the gust is visible
   EXPECT_LT(with - floor, 0.2 * (without - floor));
+}
+
+// A reset-state offset (ReplayOptions::reset_offset, the reset-error sensitivity) reaches the segments of its
+// parity only: with 0.01 rad/s on the roll rate at the odd resets, the first output of segment 1 (the state the
+// step starts from) moves by exactly that; 0.1 s later, segment 1 still carries most of it and segment 2 (even:
+// reset again from the recording) far less (only what the rotor states carried over from the perturbed segment 1
+// change); segment 0, which runs from the trim before any reset, not at all.
+TEST(FidelityReplay, ResetOffsetReachesOnlyItsParity) {
+  const auto own = own_recording("3211:channel=lateral,amplitude_pct=3,start_s=1,width_s=0.4", "self_offset.csv");
+  ASSERT_TRUE(own.tr.converged);
+  const auto m = fidelity::prepare_manoeuvre(fidelity::import_recording(own.file), 0.0);
+  auto ro = fidelity::segmented_replay(1.0);
+  const auto s0 = fidelity::replay(own.ac, m, ro, &own.tr);
+  ro.reset_offset[3] = 0.01;  // p, rad/s
+  ro.reset_offset_parity = 1;
+  const auto s1 = fidelity::replay(own.ac, m, ro, &own.tr);
+  ASSERT_TRUE(s0.ok && s1.ok);
+  ASSERT_GE(s1.segment_begin.size(), 3u);
+  const auto& p0 = s0.channels.at("p_radps");
+  const auto& p1 = s1.channels.at("p_radps");
+  auto moved = [&](std::size_t k) { return std::abs(p1[k] - p0[k]); };
+  EXPECT_NEAR(moved(s1.segment_begin[0]), 0.01, 1e-9);
+  const std::size_t later = static_cast<std::size_t>(std::lround(0.1 / flight::FlightModel(own.ac).dt_s()));
+  const double seg1 = moved(s1.segment_begin[0] + later), seg2 = moved(s1.segment_begin[1] + later);
+  std::printf("p 0.1 s into segment 1 moved %.5f rad/s, into segment 2 %.2e\n", seg1, seg2);
+  EXPECT_GT(seg1, 0.003);
+  EXPECT_LT(seg2, 0.1 * seg1);
+  for (std::size_t k = 0; k < s1.segment_begin[0]; ++k) ASSERT_EQ(p1[k], p0[k]) << k;
 }
 
 // A nuisance fitted onto its bound is reported as a symptom (Verdict::nuisance_at_bound and a summary line): the

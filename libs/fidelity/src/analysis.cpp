@@ -168,35 +168,77 @@ struct Evaluator {
   // unmodelled gust otherwise biases the nuisances and the physics: on a pure-delay case (seed 2000) the baseline
   // preferred inertia 1.073 to the truth's 1.037 by 58 in log-likelihood; with the gusts estimated the truth wins
   // by 27.
+  // Reset errors (estimate_reset_errors): the states each reset reads from the recording carry its noise, the
+  // turbulence's state and the reader's curvature bias, and a fit can trade any of them against the physics (the
+  // lag damper's scale shrank toward 1 by a median 16 % in log on the board). Estimated per segment with the gust,
+  // one more column per reset state, the same way: what stays is the response to the controls and the model.
   struct GustBasis {
-    std::array<Records, 3> s;   // per gust axis: d(residual record)/d(gust, m/s), in normalised units
+    std::vector<Records> s;     // per column (3 gust axes, then reset states): d(sim record)/d(column unit), normalised units
     std::vector<double> weight; // per record: 1 / RMS of the baseline residual (the per-record noise level)
     bool empty() const { return weight.empty(); }
   };
   GustBasis gust;
   static constexpr double kGustStep_mps = 0.3;
+  // Reset-state steps (u v w m/s, p q r rad/s, phi theta rad, rotor speed rad/s): about the sensor noise, small
+  // enough for the response to be linear.
+  // Then the cyclic lag (rad) and its rate (rad/s), the cyclic flap likewise, the inflow (m/s).
+  static constexpr std::array<double, 20> kResetStep = {0.1,    0.1,  0.1,   0.0035, 0.0035, 0.0035, 0.0017,
+                                                         0.0017, 0.05, 0.002, 0.002,  0.01,   0.01,   0.002,
+                                                         0.002,  0.02, 0.02,  0.05,   0.05,   0.05};
+  static int reset_group(std::size_t slot) { return slot < 9 ? 1 : slot < 13 ? 2 : slot < 17 ? 4 : 8; }
   void build_gust_basis(const flight::AircraftParams& ac, const std::vector<SimRun>& runs, double delay_s) {
     GustBasis g;
     std::vector<Condition> conds;
     const auto trims = trims_for(ac, conds);
-    const Records e0 = residuals(runs, delay_s);
+    const Records e0 = raw_residuals(runs, delay_s);
+    auto column = [&](const Records& ep, const Records* ep_odd, double step) {
+      Records col;
+      for (std::size_t r = 0; r < e0.size(); ++r) {
+        std::vector<double> d(e0[r].size());
+        for (std::size_t k = 0; k < d.size(); ++k) {
+          // A reset-state column takes each sample from the run that perturbed the reset of the sample's segment.
+          const Records& e = ep_odd && segment_of(r, k) % 2 == 1 ? *ep_odd : ep;
+          d[k] = -(e[r][k] - e0[r][k]) / step;  // d(sim)/d(column): e = rec - sim
+        }
+        col.push_back(std::move(d));
+      }
+      g.s.push_back(std::move(col));
+    };
     for (int a = 0; a < 3; ++a) {
       ReplayOptions ro = replay;
       ro.gust_e_mps[a] = kGustStep_mps;
-      const std::vector<SimRun> rg = replays_with(ac, trims, conds, delay_s, ro);
-      const Records eg = residuals(rg, delay_s);
-      for (std::size_t r = 0; r < e0.size(); ++r) {
-        std::vector<double> d(e0[r].size());
-        for (std::size_t k = 0; k < d.size(); ++k) d[k] = -(eg[r][k] - e0[r][k]) / kGustStep_mps;  // d(sim)/d(gust)
-        g.s[a].push_back(std::move(d));
-      }
+      column(raw_residuals(replays_with(ac, trims, conds, delay_s, ro), delay_s), nullptr, kGustStep_mps);
     }
+    if (opt.estimate_reset_errors)
+      for (std::size_t k = 0; k < kResetStep.size(); ++k) {
+        if (!(opt.reset_error_groups & reset_group(k))) continue;
+        Records ep[2];
+        for (int parity = 0; parity < 2; ++parity) {
+          ReplayOptions ro = replay;
+          ro.reset_offset[k] = kResetStep[k];
+          ro.reset_offset_parity = parity;
+          ep[parity] = raw_residuals(replays_with(ac, trims, conds, delay_s, ro), delay_s);
+        }
+        column(ep[0], &ep[1], kResetStep[k]);
+      }
     for (const auto& r : e0) g.weight.push_back(1.0 / std::sqrt(mean_square(r) + 1e-12));
     gust = std::move(g);
   }
-  // Removes each segment's least-squares gust response from the residuals (no-op without a basis or segments).
+  // The multiple-shooting segment of sample k of record r (its manoeuvre's time from its start / segment_s).
+  long segment_of(std::size_t r, std::size_t k) const {
+    std::size_t r0 = 0;
+    for (const auto& m : ms) {
+      if (r < r0 + m.outputs.size())
+        return static_cast<long>(std::floor((m.data.t_s[k] - m.data.t_s.front()) / replay.segment_s + 1e-9));
+      r0 += m.outputs.size();
+    }
+    return 0;
+  }
+  // Removes each segment's least-squares gust (and reset-error) response from the residuals (no-op without a
+  // basis or segments).
   void project_gusts(Records& e) const {
     if (gust.empty() || replay.segment_s <= 0) return;
+    const std::size_t nb = gust.s.size();
     std::size_t r0 = 0;
     for (const auto& m : ms) {
       const std::size_t nc = m.outputs.size();
@@ -207,21 +249,21 @@ struct Evaluator {
         std::size_t k1 = k0;
         while (k1 < t.size() && std::floor((t[k1] - t.front()) / replay.segment_s + 1e-9) == seg) ++k1;
         const std::size_t len = k1 - k0;
-        Eigen::MatrixXd A(len * nc, 3);
+        Eigen::MatrixXd A(len * nc, nb);
         Eigen::VectorXd b(len * nc);
         for (std::size_t c = 0; c < nc; ++c)
           for (std::size_t k = 0; k < len; ++k) {
             const double w = gust.weight[r0 + c];
-            for (int a = 0; a < 3; ++a) A(c * len + k, a) = w * gust.s[a][r0 + c][k0 + k];
+            for (std::size_t a = 0; a < nb; ++a) A(c * len + k, a) = w * gust.s[a][r0 + c][k0 + k];
             b(c * len + k) = w * e[r0 + c][k0 + k];
           }
-        const Eigen::Vector3d g = A.colPivHouseholderQr().solve(b);
+        const Eigen::VectorXd g = A.colPivHouseholderQr().solve(b);
         if (std::getenv("ROTORSIM_FIDELITY_TRACE_GUST"))
           std::fprintf(stderr, "gust seg %g: %.3f %.3f %.3f (|b| %.3g -> %.3g)\n", seg, g[0], g[1], g[2], b.norm(), (b - A * g).norm());
         if (g.allFinite())
           for (std::size_t c = 0; c < nc; ++c)
             for (std::size_t k = 0; k < len; ++k)
-              for (int a = 0; a < 3; ++a) e[r0 + c][k0 + k] -= g[a] * gust.s[a][r0 + c][k0 + k];
+              for (std::size_t a = 0; a < nb; ++a) e[r0 + c][k0 + k] -= g[a] * gust.s[a][r0 + c][k0 + k];
         k0 = k1;
       }
       r0 += nc;

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 #include <Eigen/Dense>
 
@@ -173,6 +174,7 @@ SimRun replay(const flight::AircraftParams& aircraft, const Manoeuvre& m, const 
     double rec_ref, scale;  // recorded quiet-window mean; recording unit -> state unit
     std::size_t index;      // state index (phi/theta: kEuler + 0/1)
     double trim;
+    std::size_t slot;       // its place in ReplayOptions::reset_offset
   };
   constexpr std::size_t kEuler = static_cast<std::size_t>(-1);
   std::vector<Reset> resets;
@@ -180,20 +182,23 @@ SimRun replay(const flight::AircraftParams& aircraft, const Manoeuvre& m, const 
   const Eigen::Vector3d euler_trim = flight::euler_from_quaternion(x_trim.data());
   if (opt.segment_s > 0) {
     using I = flight::BodyStateIndex;
-    const std::pair<const char*, std::size_t> states[] = {
-        {"u_mps", I::u}, {"v_mps", I::v}, {"w_mps", I::w}, {"p_radps", I::p}, {"q_radps", I::q},
-        {"r_radps", I::r}, {"rotor_speed_radps", model.powertrain_offset()}};
-    for (const auto& [name, idx] : states)
-      if (m.data.has(name)) resets.push_back({&m.data.at(name), m.quiet_mean.at(name), 1.0, idx, x_trim[idx]});
-    if (m.data.has("phi_deg")) resets.push_back({&m.data.at("phi_deg"), m.quiet_mean.at("phi_deg"), M_PI / 180, kEuler, euler_trim.x()});
+    const std::tuple<const char*, std::size_t, std::size_t> states[] = {
+        {"u_mps", I::u, 0}, {"v_mps", I::v, 1}, {"w_mps", I::w, 2}, {"p_radps", I::p, 3}, {"q_radps", I::q, 4},
+        {"r_radps", I::r, 5}, {"rotor_speed_radps", model.powertrain_offset(), 8}};
+    for (const auto& [name, idx, slot] : states)
+      if (m.data.has(name)) resets.push_back({&m.data.at(name), m.quiet_mean.at(name), 1.0, idx, x_trim[idx], slot});
+    if (m.data.has("phi_deg"))
+      resets.push_back({&m.data.at("phi_deg"), m.quiet_mean.at("phi_deg"), M_PI / 180, kEuler, euler_trim.x(), 6});
     if (m.data.has("theta_deg"))
-      resets.push_back({&m.data.at("theta_deg"), m.quiet_mean.at("theta_deg"), M_PI / 180, kEuler + 1, euler_trim.y()});
+      resets.push_back({&m.data.at("theta_deg"), m.quiet_mean.at("theta_deg"), M_PI / 180, kEuler + 1, euler_trim.y(), 7});
   }
   // Segment j owns the recorded samples in [T_j, T_j+1), T_j = t0 + j segment_s, so every segment compares the
   // same samples at the same times after its reset whatever the delay. Its model run therefore starts at
   // T_j - delay, from the state recorded at T_j. (Resetting at T_j instead moves a sample from just after one
   // reset to just before the next each time the delay crosses a multiple of the sample interval: a sawtooth in
   // the likelihood that pulled the fitted delay below those multiples, e.g. 35 ms for a 40 ms truth.)
+  const bool articulated = aircraft.main_rotor.hub == flight::HubType::articulated;
+  const int n_blades = aircraft.main_rotor.blade_count;
   double next_reset_s = t.front() + opt.segment_s;  // T_j, recording time
   Eigen::VectorXd x_reset;
   for (long k = 0; k < steps; ++k) {
@@ -204,15 +209,33 @@ SimRun replay(const flight::AircraftParams& aircraft, const Manoeuvre& m, const 
       s.segment_begin.push_back(s.t_s.size());
       s.segment_rec_start_s.push_back(next_reset_s);
       next_reset_s += opt.segment_s;
+      const long segment = static_cast<long>(s.segment_begin.size());  // the segment this reset starts
+      const bool offset = opt.reset_offset_parity < 0 || segment % 2 == opt.reset_offset_parity;
       x_reset = model.state();
       Eigen::Vector3d euler = flight::euler_from_quaternion(x_reset.data());
       for (const auto& r : resets) {
-        const double v = r.trim + r.scale * (reset_value(t, *r.rec, tr + opt.reset_delay_s, opt.reset_window_samples, opt.reset_fit_degree) - r.rec_ref);
+        const double v = r.trim + r.scale * (reset_value(t, *r.rec, tr + opt.reset_delay_s, opt.reset_window_samples, opt.reset_fit_degree) - r.rec_ref) +
+                         (offset ? opt.reset_offset[r.slot] : 0.0);
         if (r.index == kEuler) euler.x() = v;
         else if (r.index == kEuler + 1) euler.y() = v;
         else x_reset[r.index] = v;
       }
       flight::set_attitude_from_euler(x_reset.data(), euler);
+      if (offset && !resets.empty() && articulated) {  // cyclic lag (the regressing lag mode's blade coordinates)
+        const double psi = x_reset[model.azimuth_index()];
+        for (int i = 0; i < n_blades; ++i) {
+          const double psi_i = psi + 2.0 * M_PI * i / n_blades;  // Eq. 11
+          const std::size_t g = model.rotor_offset() + 4 * static_cast<std::size_t>(i) + 2;
+          x_reset[g] += opt.reset_offset[9] * std::cos(psi_i) + opt.reset_offset[10] * std::sin(psi_i);
+          x_reset[g + 1] += opt.reset_offset[11] * std::cos(psi_i) + opt.reset_offset[12] * std::sin(psi_i);
+          x_reset[g - 2] += opt.reset_offset[13] * std::cos(psi_i) + opt.reset_offset[14] * std::sin(psi_i);
+          x_reset[g - 1] += opt.reset_offset[15] * std::cos(psi_i) + opt.reset_offset[16] * std::sin(psi_i);
+        }
+      }
+      if (offset && !resets.empty()) {
+        const std::size_t v = model.rotor_offset() + model.main_rotor().inflow_offset();
+        for (int k = 0; k < 3; ++k) x_reset[v + k] += opt.reset_offset[17 + k];
+      }
       model.set_state(x_reset);
     }
     for (int i = 0; i < 4; ++i)

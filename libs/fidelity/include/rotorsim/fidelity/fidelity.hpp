@@ -3,6 +3,7 @@
 // recorded controls through the model from its trim, measure the mismatch in time and frequency (CIFER-style
 // frequency responses with coherence and the cost J), then fit candidate effects by output error and name the
 // one that earns its place (BIC), with Cramer-Rao uncertainty and the correlation between candidates.
+#include <array>
 #include <map>
 #include <string>
 #include <vector>
@@ -93,6 +94,15 @@ struct ReplayOptions {
   /// A steady wind added to the trim's (earth frame, NED, m/s) after the trim, so the trim is unchanged: the
   /// replay's sensitivity to a gust (see the gust projection in run_fidelity).
   Eigen::Vector3d gust_e_mps = Eigen::Vector3d::Zero();
+  /// Added to the reset states (u v w in m/s, p q r in rad/s, phi theta in rad, rotor speed in rad/s; then, on an
+  /// articulated rotor, the cyclic lag gamma_1c, gamma_1s in rad and their rates in rad/s, as gamma_i +=
+  /// c cos(psi_i) + s sin(psi_i) on the model's own lag states) at the resets of the segments whose index has
+  /// parity reset_offset_parity (segment 0 runs from the trim; -1: every reset): the replay's sensitivity to an
+  /// error in a reset state (see the reset-error projection in run_fidelity). Alternate segments, so that a
+  /// segment's sensitivity is not mixed with the rotor states its predecessor's perturbed run hands over.
+  /// Slots 13-16: the cyclic flap beta_1c, beta_1s (rad) and rates likewise; 17-19: the Pitt-Peters V0, V1, V2 (m/s).
+  std::array<double, 20> reset_offset{};
+  int reset_offset_parity = -1;
 };
 /// The fidelity fit's default: 1 s multiple-shooting segments (long enough for the initial on- and off-axis
 /// response to a control input to develop, short enough that 0.3 m/s turbulence does not dominate it).
@@ -196,6 +206,16 @@ struct FidelityOptions {
   /// Estimate a constant gust per multiple-shooting segment (3 components, linear least squares on the baseline's
   /// gust sensitivity) and remove its response before the likelihood (docs/fidelity.md, Method 6).
   bool estimate_gusts = true;
+  /// Estimate, with the gust, an error in each segment's initial state: the measured body states and rotor speed
+  /// (read from noisy, turbulent records) and the cyclic lag the reset carries over from the model's own run
+  /// (the slow, lightly damped regressing lag mode, which in the recording the turbulence has moved). Linear least
+  /// squares on the baseline's sensitivity to each, removed before the likelihood like the gust (docs/fidelity.md,
+  /// Method 6). Needs estimate_gusts.
+  bool estimate_reset_errors = true;
+  /// Which initial states (bits): 1 the measured body states and rotor speed, 2 the cyclic lag, 4 the cyclic flap,
+  /// 8 the inflow. Default 1 | 2: the fast flap and inflow states forget their initial error within a few tenths of
+  /// a second, and their freedom absorbed the aero lag's signature (ctest case 104: 35.4 deg for 40.0 with them).
+  int reset_error_groups = 1 | 2;
   /// Where each physical candidate's nuisances (mass and inertia scales) start: false (default) each nuisance at
   /// its own single fit; true: at the joint mass+inertia fit (the best point of the candidate's nuisance space, so
   /// the candidate's grid at its neutral value is that fit; docs/fidelity.md, "Rigging seed 7006 and where a candidate's nuisances start").
