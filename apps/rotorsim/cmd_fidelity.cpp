@@ -32,7 +32,7 @@ const char* kFidelityUsage = R"(usage: rotorsim fidelity --aircraft NAME|FILE --
                        nuisance's own fit) or joint (the joint mass+inertia fit)
   --threads N          1 (default) or 2 worker threads (results identical to 1; test FidelityThreads)
   --no-gust-estimate   do not estimate a constant gust per segment (turbulence left in the residuals)
-  --no-reset-error-estimate  do not estimate each segment's initial-state errors (body, cyclic lag and flap, inflow)
+  --no-reset-error-estimate  do not estimate each segment's initial-state errors (body states, rotor speed, cyclic lag)
   --set KEY=VALUE      baseline model override (repeatable)
 )";
 const char* kCaseUsage = R"(usage: rotorsim fidelity-case --out DIR --truth FILE [options]
