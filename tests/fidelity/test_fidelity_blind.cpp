@@ -66,7 +66,7 @@ fidelity::CaseOptions ci_case(const std::string& effect, unsigned seed) {
 Scored run_blind(const fidelity::CaseOptions& co, int threads = 1, std::vector<std::string> candidates = {}) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto root = std::filesystem::temp_directory_path() /
-                    ("rotorsim_fidelity_blind_" + co.effect + "_" + std::to_string(co.seed) + "_" + std::to_string(threads));
+                    ("rotorsim_fidelity_blind_" + co.aircraft + "_" + co.effect + "_" + std::to_string(co.seed) + "_" + std::to_string(threads));
   std::filesystem::remove_all(root);
   const std::string truth_path = (root / "truth.json").string();
   const auto files = fidelity::make_case((root / "rec").string(), truth_path, co);
@@ -82,7 +82,7 @@ Scored run_blind(const fidelity::CaseOptions& co, int threads = 1, std::vector<s
   s.verdict = fidelity::run_fidelity(ms, opt);
   s.truth = read_truth(truth_path);  // read only after the tool has given its verdict
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("case %s seed %u: %.1f s; truth %s %s = %.4g, delay %.1f ms\n", co.effect.c_str(), co.seed, s.seconds,
+  std::printf("case %s %s seed %u: %.1f s; truth %s %s = %.4g, delay %.1f ms\n", co.aircraft.c_str(), co.effect.c_str(), co.seed, s.seconds,
               s.truth.effect.c_str(), s.truth.parameter.c_str(), s.truth.value, s.truth.delay_s * 1e3);
   std::printf("  named: %s; delay %.1f ms; cost %.4g -> %.4g\n",
               s.verdict.named.empty() ? "(no new physics)" : s.verdict.named.front().c_str(), s.verdict.delay_s * 1e3,
@@ -187,6 +187,16 @@ TEST(FidelityBlind, LagDamper) { score_effect_case(run_blind(ci_case("lag_damper
 TEST(FidelityBlind, Engine) { score_effect_case(run_blind(ci_case("engine", 106)), true, true); }
 TEST(FidelityBlind, Rigging) { score_effect_case(run_blind(ci_case("rigging", 107)), true, true); }
 TEST(FidelityBlind, BladeFlex) { score_effect_case(run_blind(ci_case("blade_flex", 108)), false, false, false); }
+// The same concealed switch on the Bell 206, whose softer blades (first elastic flap mode 1.72/rev, symmetric,
+// against the CH-124's 6.37/rev) show in the attitudes: measured on this seed, named with a BIC gain of 1452 (217
+// with the accelerometer columns removed). Hover and 60 kt: in hover alone the flexible model fits the
+// accelerometers worse than the rigid one (docs/fidelity.md, "Hover alone on the Bell 206").
+TEST(FidelityBlind, BladeFlexBell206) {
+  auto co = ci_case("blade_flex", 108);
+  co.aircraft = "bell206";
+  co.speeds_kt = {0.0, 60.0};
+  score_effect_case(run_blind(co), true, false);
+}
 TEST(FidelityBlind, GroundEffect) { score_effect_case(run_blind(ci_case("ground_effect", 109)), true, false); }
 
 // Worker threads (each its own FlightModel) reproduce the single-threaded fit exactly.
