@@ -47,6 +47,7 @@ const char* kCaseUsage = R"(usage: rotorsim fidelity-case --out DIR --truth FILE
   --sample-hz F        recording rate (default 50)
   --turbulence-mps S   Gauss-Markov gust standard deviation (default 0.3: light turbulence)
   --amplitude-scale K  input amplitudes 3 % cyclic/collective, 4 % pedal, times K (default 1)
+  --start-s S          manoeuvre start time, in [0.5, 1.5] s (default 1: every step on a 25 Hz sample instant)
   --height-agl-m H     CG height above the ground of the truth's trim (default 1000; recorded as h_agl_m)
   --set KEY=VALUE      the model the tool will be given (repeatable); the truth is it with the effect on.
                        ground_effect: --set main_rotor.effects.ground_effect=false --height-agl-m 4 (in ground effect)
@@ -130,7 +131,7 @@ int cmd_fidelity(int argc, char** argv) {
 
 int cmd_fidelity_case(int argc, char** argv) {
   Args a(argc, argv, 2, {"--out", "--truth", "--aircraft", "--effect", "--seed", "--speeds-kt", "--manoeuvres", "--axes", "--sample-hz",
-          "--turbulence-mps", "--amplitude-scale", "--height-agl-m", "--set"}, {"--help"});
+          "--turbulence-mps", "--amplitude-scale", "--start-s", "--height-agl-m", "--set"}, {"--help"});
   if (a.flag("--help")) {
     std::cout << kCaseUsage;
     return 0;
@@ -146,9 +147,11 @@ int cmd_fidelity_case(int argc, char** argv) {
   o.turbulence_mps = a.num_or("--turbulence-mps", o.turbulence_mps);
   o.amplitude_scale = a.num_or("--amplitude-scale", o.amplitude_scale);
   o.height_agl_m = a.num_or("--height-agl-m", o.height_agl_m);
+  o.start_s = a.num_or("--start-s", o.start_s);
   for (const auto& s : a.all("--set")) o.overrides.push_back(rotorsim::config::parse_override(s));
   if (!(o.height_agl_m >= 0.0 && o.height_agl_m <= 20000.0)) throw UsageError("--height-agl-m must be in [0, 20000]");
   if (!(o.amplitude_scale > 0.0 && o.amplitude_scale <= 5.0)) throw UsageError("--amplitude-scale must be in (0, 5]");
+  if (!(o.start_s >= 0.5 && o.start_s <= 1.5)) throw UsageError("--start-s must be in [0.5, 1.5]");
   if (!(o.sample_hz >= 5.0 && o.sample_hz <= 250.0)) throw UsageError("--sample-hz must be in [5, 250]");
   if (!(o.turbulence_mps >= 0.0 && o.turbulence_mps <= 3.0)) throw UsageError("--turbulence-mps must be in [0, 3]");
   const std::string out = a.str("--out"), truth = a.str("--truth");

@@ -11,6 +11,7 @@
 #include "rotorsim/flight/flight_model.hpp"
 #include "rotorsim/flight/inputs.hpp"
 #include "rotorsim/flight/recording.hpp"
+#include "rotorsim/math/table.hpp"
 
 using namespace rotorsim;
 
@@ -192,9 +193,9 @@ TEST(FidelityVerdict, NuisanceOnItsBoundIsReported) {
 // (seed 1) sits just past a multiple of the 40 ms sample interval: when every segment was reset at the same
 // model time whatever the delay, crossing 40 ms moved a sample from just after one reset to just before the
 // next, and the likelihood (truth model, hover 3211s, light turbulence) peaked at 35 ms. Each segment now owns
-// fixed recorded samples and starts delay-early. Allowed: 5 ms, half the 10 ms (the 2.5 ms grid, and a
-// short bias of about 3 ms at 25 Hz that is not the control interpolation: a monotone cubic instead of linear
-// interpolation of the control samples did not move it, and it stays without turbulence; cause not found).
+// fixed recorded samples and starts delay-early. Allowed: 5 ms, half the 10 ms (the 2.5 ms grid, and the
+// 2.6 ms by which the linear reconstruction of the 25 Hz control samples lags these cases' inputs: see
+// FidelityCase.StartTimeMovesOnlyTheInputAndSetsTheReconstructionLag).
 TEST(FidelityReplay, DelayLikelihoodPeaksAtTheRecordedDelay) {
   fidelity::CaseOptions co;
   co.effect = "delay";
@@ -239,6 +240,54 @@ TEST(FidelityReplay, DelayLikelihoodPeaksAtTheRecordedDelay) {
   }
   std::printf("likelihood peak %.1f ms, recorded delay %.1f ms\n", best_d * 1e3, delay_true_s * 1e3);
   EXPECT_NEAR(best_d, delay_true_s, 0.005);
+}
+
+// Why the fitted delay comes out about 2.6 ms short at 25 Hz (docs/fidelity.md): at the cases' default start of
+// 1 s every step of the 3211 (0.4 s units) falls on a sample instant, so linear interpolation of the recorded
+// control samples, which is how any replay must read them, cuts under each filtered step's concave rise and lags
+// the true input. The lag is the area between the true input and its reconstruction over the step, divided by the
+// step: for a 50 ms first-order filtered step sampled at 25 Hz, 2.64 ms with the step on a sample instant and
+// -1.31 ms with it half an interval later (computed; the phase average is zero). --start-s moves the input only:
+// the noise and turbulence draws, and so every sample before the input starts, stay the same.
+TEST(FidelityCase, StartTimeMovesOnlyTheInputAndSetsTheReconstructionLag) {
+  auto make = [](double start_s) {
+    fidelity::CaseOptions co;
+    co.effect = "none";
+    co.seed = 3;
+    co.speeds_kt = {0.0};
+    co.axes = {"lateral"};
+    co.sample_hz = 25.0;
+    co.start_s = start_s;
+    const std::string tag = "start_" + std::to_string(static_cast<int>(std::lround(start_s * 1000)));
+    const auto files = fidelity::make_case(tmp(tag), tmp(tag + "_truth.json"), co);
+    EXPECT_EQ(files.size(), 1u);
+    return fidelity::import_recording(files.at(0));
+  };
+  const auto on_sample = make(1.0), half_late = make(1.02);
+  const auto& t = on_sample.t_s;
+  ASSERT_EQ(t, half_late.t_s);
+  for (const auto& [name, y] : on_sample.channels) {  // before the input starts the two recordings are one
+    const auto& y2 = half_late.at(name);
+    for (std::size_t i = 0; i < t.size() && t[i] < 0.999; ++i) ASSERT_EQ(y[i], y2[i]) << name << " at " << t[i];
+  }
+  // The recorded lateral control against the true input (the same program the case flies) over the first step
+  // (1 s of it: the filter has settled, and the interpolation toward the second step, 1.2 s after the first, has
+  // not begun) and its reconstruction lag.
+  auto lag_ms = [&](const fidelity::FlightData& r, double start_s) {
+    const auto in = flight::InputProgram::parse("3211:channel=lateral,amplitude_pct=3,start_s=" + std::to_string(start_s) +
+                                                ",width_s=0.4,filter_s=0.05");
+    flight::PilotControls trim;
+    trim.lateral_pct = r.at("lateral_pct").front();
+    const math::Table1D recorded(r.t_s, r.at("lateral_pct"));
+    double area = 0;
+    const double h = 1e-4;
+    for (double tq = 0.9; tq < start_s + 1.0 - 0.5 * h; tq += h) area += (in.at(tq, trim).lateral_pct - recorded(tq)) * h;
+    return 1e3 * area / 3.0;
+  };
+  const double lag_on_ms = lag_ms(on_sample, 1.0), lag_late_ms = lag_ms(half_late, 1.02);
+  std::printf("reconstruction lag: step on a sample %.2f ms, half a sample later %.2f ms\n", lag_on_ms, lag_late_ms);
+  EXPECT_NEAR(lag_on_ms, 2.64, 0.05);
+  EXPECT_NEAR(lag_late_ms, -1.31, 0.05);
 }
 
 // The reset reads the recorded state with a local straight-line fit: a ramp exactly, a curvature low by

@@ -106,11 +106,11 @@ std::vector<std::string> make_case(const std::string& dir, const std::string& tr
         double dur;
         const double amp = opt.amplitude_scale * (axis == "pedal" ? 4.0 : 3.0);
         if (man == "doublet")
-          spec = "doublet:channel=" + axis + ",amplitude_pct=" + num(amp) + ",start_s=1,width_s=0.7,filter_s=0.05", dur = 5.5;
+          spec = "doublet:channel=" + axis + ",amplitude_pct=" + num(amp) + ",start_s=" + num(opt.start_s) + ",width_s=0.7,filter_s=0.05", dur = 5.5;
         else if (man == "3211")
-          spec = "3211:channel=" + axis + ",amplitude_pct=" + num(amp) + ",start_s=1,width_s=0.4,filter_s=0.05", dur = 6.0;
+          spec = "3211:channel=" + axis + ",amplitude_pct=" + num(amp) + ",start_s=" + num(opt.start_s) + ",width_s=0.4,filter_s=0.05", dur = 6.0;
         else if (man == "sweep")
-          spec = "sweep:channel=" + axis + ",amplitude_pct=" + num(0.7 * amp) + ",start_s=1,f0_hz=0.25,f1_hz=1.5,duration_s=10", dur = 11.5;
+          spec = "sweep:channel=" + axis + ",amplitude_pct=" + num(0.7 * amp) + ",start_s=" + num(opt.start_s) + ",f0_hz=0.25,f1_hz=1.5,duration_s=10", dur = 11.5;
         else
           throw std::invalid_argument("unknown manoeuvre '" + man + "' (doublet, 3211, sweep)");
         const flight::InputProgram in = flight::InputProgram::parse(spec);

@@ -258,6 +258,9 @@ struct CaseOptions {
   double sample_hz = 50.0;
   double turbulence_mps = 0.3;
   double amplitude_scale = 1.0;    ///< input amplitudes: 3 % cyclic and collective, 4 % pedal, times this
+  /// Manoeuvre start time. At 1 s every 3211 and doublet step falls on a 25 Hz sample instant, which makes the
+  /// linear reconstruction of the sampled controls lag the true input (docs/fidelity.md, "The short delay").
+  double start_s = 1.0;
   double height_agl_m = 1000.0;    ///< CG height above the ground of the truth's trim (recorded as h_agl_m)
   /// The model the tool will be given (its --set values): the truth is this model with the effect switched on.
   /// ground_effect needs one without ground effect (main_rotor.effects.ground_effect=false) and a low height.
