@@ -34,6 +34,17 @@ if(ROTORSIM_TESTS)
   include(GoogleTest)
 endif()
 
+# The build's version (git describe of the source tree), regenerated at every build: `rotorsim --version`, the
+# host's start-up line, and the commit the fidelity scoreboard records for the binary it ran.
+set(ROTORSIM_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/build_version.cpp)
+add_custom_target(rotorsim_version_gen
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${ROTORSIM_VERSION_CPP}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/version.cmake
+  BYPRODUCTS ${ROTORSIM_VERSION_CPP}
+  COMMENT "build version (git describe)")
+add_library(rotorsim_version STATIC ${ROTORSIM_VERSION_CPP})
+add_dependencies(rotorsim_version rotorsim_version_gen)
+
 # Each area is optional so that the tree builds while areas are added.
 foreach(dir
     libs/math libs/config libs/flight libs/motion libs/visual libs/cockpit libs/telemetry

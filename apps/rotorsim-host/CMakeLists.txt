@@ -6,4 +6,4 @@ target_link_libraries(rotorsim_host_core PUBLIC rotorsim_flight rotorsim_cockpit
   rotorsim_telemetry rotorsim_rt rotorsim_config)
 
 add_executable(rotorsim-host main.cpp ${ROTORSIM_SOURCE_DIR}/apps/rotorsim/cli.cpp)
-target_link_libraries(rotorsim-host PRIVATE rotorsim_host_core)
+target_link_libraries(rotorsim-host PRIVATE rotorsim_host_core rotorsim_version)

@@ -229,8 +229,8 @@ int main(int argc, char** argv) {
 
     const HostConfig cfg = load_host_config(config_path);
     const flight::AircraftParams aircraft = flight::load_aircraft(cfg.aircraft_path);
-    std::printf("rotorsim-host: config %s, aircraft %s (%s)\n", config_path.c_str(), cfg.aircraft_name.c_str(),
-                cfg.aircraft_path.c_str());
+    std::printf("rotorsim-host %s: config %s, aircraft %s (%s)\n", rotorsim::build_version(), config_path.c_str(),
+                cfg.aircraft_name.c_str(), cfg.aircraft_path.c_str());
     const flight::TrimResult tr = flight::trim(aircraft, cfg.trim);
     if (!tr.converged) throw std::runtime_error("cannot trim at " + std::to_string(cfg.trim.speed_kt) + " kt: " + tr.reason);
     std::printf("rotorsim-host: trimmed at %.1f kt (residual %.1e g): collective %.2f %%, lateral %.2f %%, longitudinal %.2f %%, pedal %.2f %%\n",
@@ -394,7 +394,7 @@ int main(int argc, char** argv) {
     const NetStats& ns = net.stats();
     JsonWriter j;
     j.begin();
-    j.str("config", config_path).str("aircraft", cfg.aircraft_name).str("stop_reason", stop_reason)
+    j.str("build", rotorsim::build_version()).str("config", config_path).str("aircraft", cfg.aircraft_name).str("stop_reason", stop_reason)
         .num("run_s", run_s).num("trim_speed_kt", cfg.trim.speed_kt);
     j.begin("rt").boolean("realtime_ok", rt_ok).str("warning", rt_warning).i64("fifo_priority", cfg.rt.fifo_priority)
         .i64("cpu", cfg.rt.cpu).end();

@@ -1,2 +1,2 @@
 add_executable(rotorsim main.cpp cli.cpp cmd_fidelity.cpp)
-target_link_libraries(rotorsim PRIVATE rotorsim_flight rotorsim_fidelity)
+target_link_libraries(rotorsim PRIVATE rotorsim_flight rotorsim_fidelity rotorsim_version)

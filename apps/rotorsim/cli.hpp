@@ -5,6 +5,11 @@
 #include <string>
 #include <vector>
 
+namespace rotorsim {
+/// `git describe --always --dirty` of the source tree at build time (tools/version.cmake); "unknown" outside git.
+const char* build_version();
+}  // namespace rotorsim
+
 namespace rotorsim::cli {
 
 struct UsageError : std::runtime_error {

@@ -33,6 +33,8 @@ const char* kFidelityUsage = R"(usage: rotorsim fidelity --aircraft NAME|FILE --
   --threads N          1 (default) or 2 worker threads (results identical to 1; test FidelityThreads)
   --no-gust-estimate   do not estimate a constant gust per segment (turbulence left in the residuals)
   --no-reset-error-estimate  do not estimate each segment's initial-state errors (body states, rotor speed, cyclic lag)
+  --reset-error-groups N     which initial states to estimate (bits: 1 body states and rotor speed, 2 cyclic lag,
+                       4 cyclic flap, 8 inflow; default 3)
   --set KEY=VALUE      baseline model override (repeatable)
 )";
 const char* kCaseUsage = R"(usage: rotorsim fidelity-case --out DIR --truth FILE [options]
@@ -65,7 +67,7 @@ std::vector<std::string> split(const std::string& s) {
 int cmd_fidelity(int argc, char** argv) {
   Args a(argc, argv, 2,
          {"--aircraft", "--recording", "--mapping", "--trim-speed-kt", "--height-agl-m", "--candidates", "--out",
-          "--max-evals", "--bic-margin", "--threads", "--segment-s", "--reset-window", "--reset-fit", "--nuisance-start", "--set"},
+          "--max-evals", "--bic-margin", "--threads", "--segment-s", "--reset-window", "--reset-fit", "--nuisance-start", "--reset-error-groups", "--set"},
          {"--help", "--no-gust-estimate", "--no-reset-error-estimate"});
   if (a.flag("--help")) {
     std::cout << kFidelityUsage;
@@ -96,6 +98,11 @@ int cmd_fidelity(int argc, char** argv) {
   opt.bic_margin = a.num_or("--bic-margin", fid::FidelityOptions{}.bic_margin);
   opt.estimate_gusts = !a.flag("--no-gust-estimate");
   opt.estimate_reset_errors = opt.estimate_gusts && !a.flag("--no-reset-error-estimate");
+  if (a.has("--reset-error-groups")) {
+    const double g = a.num("--reset-error-groups");
+    if (!(g >= 0 && g <= 15 && g == std::floor(g))) throw UsageError("--reset-error-groups must be an integer 0..15 (bits: 1 body states and rotor speed, 2 cyclic lag, 4 cyclic flap, 8 inflow)");
+    opt.reset_error_groups = static_cast<int>(g);
+  }
   opt.threads = std::clamp(static_cast<int>(a.num_or("--threads", 1)), 1, 2);
   std::vector<std::string> files;
   for (const auto& r : split(a.str("--recording"))) {

@@ -33,6 +33,7 @@ namespace {
 const char* kUsage = R"(rotorsim - offline tools of the rotorsim helicopter flight model
 
 usage: rotorsim COMMAND [options]     (rotorsim COMMAND --help for its options)
+       rotorsim --version                 (the build's git describe)
 
 commands:
   trim    trim level or climbing flight at one or more speeds; table + CSV
@@ -336,6 +337,10 @@ int main(int argc, char** argv) {
     return argc < 2 ? 2 : 0;
   }
   const std::string cmd = argv[1];
+  if (cmd == "--version") {
+    std::printf("rotorsim %s\n", rotorsim::build_version());
+    return 0;
+  }
   try {
     if (cmd == "trim") return cmd_trim(argc, argv);
     if (cmd == "run") return cmd_run(argc, argv);

@@ -26,3 +26,11 @@ set_tests_properties(cli.effects_unknown PROPERTIES PASS_REGULAR_EXPRESSION "unk
 add_test(NAME cli.effects_all COMMAND ${rs} run --aircraft ch124 --trim-speed-kt 0 --effects wake_distortion,blade_flex,aero_lag
   --input doublet:channel=longitudinal,amplitude_pct=5,start_s=0.2,width_s=0.3 --duration 1 --out cli_effects.csv)
 set_tests_properties(cli.effects_all PROPERTIES PASS_REGULAR_EXPRESSION "trimmed ch124" LABELS cli)
+
+# --version is the build's git describe (tools/version.cmake, regenerated at every build), so the scoreboard can
+# record the commit of the binary it ran.
+add_test(NAME cli.version COMMAND sh -c
+  "v=$(git -C ${ROTORSIM_SOURCE_DIR} describe --always --dirty 2>/dev/null || echo unknown); test \"$(${rs} --version)\" = \"rotorsim $v\" && echo \"version ok: $v\"")
+set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "version ok: " LABELS cli)
+add_test(NAME cli.fidelity_bad_reset_groups COMMAND sh -c "${rs} fidelity --aircraft ch124 --recording none.csv --out cli_fid --reset-error-groups 1.5 2>&1; test $? -eq 2")
+set_tests_properties(cli.fidelity_bad_reset_groups PROPERTIES PASS_REGULAR_EXPRESSION "--reset-error-groups must be an integer 0..15" LABELS cli)

@@ -4,6 +4,7 @@
 // per candidate, every candidate in the library, light turbulence as in the full scoreboard.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -88,6 +89,21 @@ Scored run_blind(const fidelity::CaseOptions& co, int threads = 1, std::vector<s
   std::printf("  named: %s; delay %.1f ms; cost %.4g -> %.4g\n",
               s.verdict.named.empty() ? "(no new physics)" : s.verdict.named.front().c_str(), s.verdict.delay_s * 1e3,
               s.verdict.cost_before, s.verdict.cost_after);
+  // "Below the margin" is reported exactly when nothing is named and the best physical candidate still lowers the
+  // BIC below the null model's (the baseline or its best nuisance fit), by its gain, which is short of the margin.
+  double null_bic = s.verdict.baseline.bic, best_bic = INFINITY;
+  std::string best_name;
+  for (const auto& f : s.verdict.fits)
+    if (f.fitted && f.candidate.nuisance) null_bic = std::min(null_bic, f.bic);
+    else if (f.fitted && f.bic < best_bic) best_bic = f.bic, best_name = f.candidate.name;
+  if (!s.verdict.named.empty() || !(best_bic < null_bic)) {
+    EXPECT_TRUE(s.verdict.below_margin.empty()) << s.verdict.below_margin;
+  } else {
+    EXPECT_EQ(s.verdict.below_margin, best_name);
+    EXPECT_NEAR(s.verdict.below_margin_gain, null_bic - best_bic, 1e-6);
+    EXPECT_LT(s.verdict.below_margin_gain, opt.bic_margin);
+    std::printf("  below the margin: %s, BIC gain %.1f\n", best_name.c_str(), s.verdict.below_margin_gain);
+  }
   for (const auto& f : s.verdict.fits)
     if (f.fitted)
       std::printf("  %-16s %s = %-8.4g cost %.5g (%+.2f %%) BIC %.1f (baseline %.1f)\n", f.candidate.name.c_str(),

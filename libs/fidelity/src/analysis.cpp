@@ -793,9 +793,20 @@ Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& op
       v.summary.push_back(buf);
     }
   }
-  if (v.named.empty())
+  if (v.named.empty()) {
     v.summary.push_back("No new physics: no candidate lowers the information criterion by the margin over the nuisance model (delay, bias, mass or inertia scale).");
-  else {
+    if (best && best->bic < null_bic) {
+      v.below_margin = best->candidate.name;
+      v.below_margin_gain = null_bic - best->bic;
+      std::snprintf(buf, sizeof buf,
+                    "Below the margin: %s lowers the information criterion by %.1f, short of the margin of %.0f, so "
+                    "it is neither named nor ruled out (null cases reach such gains: these recordings cannot tell "
+                    "it from the noise and the turbulence). To decide, fly: %s.",
+                    best->candidate.name.c_str(), v.below_margin_gain, opt.bic_margin,
+                    best->candidate.separating_manoeuvre.c_str());
+      v.summary.push_back(buf);
+    }
+  } else {
     std::snprintf(buf, sizeof buf, "Named effect: %s, cost %.4g -> %.4g (%.0f %% lower).", best->candidate.name.c_str(),
                   v.cost_before, v.cost_after, best->cost_reduction_pct);
     v.summary.push_back(buf);

@@ -66,7 +66,10 @@ std::string verdict_json(const Verdict& v) {
   s << "],\n  \"not_separable\": [";
   for (std::size_t i = 0; i < v.not_separable.size(); ++i)
     s << (i ? ", " : "") << "[" << q(v.not_separable[i].first) << ", " << q(v.not_separable[i].second) << "]";
-  s << "],\n  \"separating_manoeuvre\": " << q(v.separating_manoeuvre) << ",\n  \"n_effective\": " << jnum(v.n_effective)
+  s << "],\n  \"separating_manoeuvre\": " << q(v.separating_manoeuvre) << ",\n  \"below_margin\": ";
+  if (v.below_margin.empty()) s << "null";
+  else s << "{\"name\": " << q(v.below_margin) << ", \"bic_gain\": " << jnum(v.below_margin_gain) << "}";
+  s << ",\n  \"n_effective\": " << jnum(v.n_effective)
     << ",\n  \"candidates\": [";
   for (std::size_t i = 0; i < v.fits.size(); ++i) {
     const auto& f = v.fits[i];

@@ -230,6 +230,11 @@ struct Verdict {
   std::vector<std::string> named;          ///< named effects (empty: no new physics)
   std::vector<std::pair<std::string, std::string>> not_separable;
   std::string separating_manoeuvre;
+  /// With no effect named: the best physical candidate if it lowers the BIC at all, but by less than the margin
+  /// (empty name otherwise). Neither named nor ruled out: these recordings cannot tell it from the noise and the
+  /// turbulence (null cases reach such gains), so the report names the manoeuvre that would show it.
+  std::string below_margin;
+  double below_margin_gain = 0;
   std::map<std::string, double> nuisance_values;  ///< fitted nuisance scales (mass, inertia) in the final model
   std::vector<std::string> nuisance_at_bound;     ///< nuisances of the final model fitted onto a bound (a symptom)
   std::string null_model = "none";         ///< the no-new-physics model: "none" (delay only), "mass", "inertia" or "mass+inertia"
