@@ -369,3 +369,15 @@ TEST(FidelityImport, MappedCsvConvertsUnits) {
   std::ofstream(map) << "column,channel,unit\nTime,t_s,s\nRollRate,p_radps,m/s\n";
   EXPECT_THROW(fidelity::import_mapped_csv(csv, map), config::ConfigError);
 }
+
+// verdict.json carries "below_margin": null when nothing is short of the margin, else the candidate and its gain
+// (the scoreboard and users read it; see FidelityBlind for the rule that sets it).
+TEST(FidelityVerdict, BelowMarginIsWrittenToVerdictJson) {
+  fidelity::Verdict v;
+  EXPECT_NE(fidelity::verdict_json(v).find("\"below_margin\": null"), std::string::npos);
+  v.below_margin = "blade_flex";
+  v.below_margin_gain = 12.5;
+  const std::string j = fidelity::verdict_json(v);
+  EXPECT_NE(j.find("\"below_margin\": {\"name\": \"blade_flex\", \"bic_gain\": 12.5}"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"effects\": []"), std::string::npos) << j;
+}
