@@ -380,4 +380,34 @@ TEST(FidelityVerdict, BelowMarginIsWrittenToVerdictJson) {
   const std::string j = fidelity::verdict_json(v);
   EXPECT_NE(j.find("\"below_margin\": {\"name\": \"blade_flex\", \"bic_gain\": 12.5}"), std::string::npos) << j;
   EXPECT_NE(j.find("\"effects\": []"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"confirmation\": null"), std::string::npos) << j;
+}
+
+// A candidate named by the confirmation reports the confirmation's estimates, not its first-analysis fit.
+TEST(FidelityVerdict, ConfirmedEffectTakesTheConfirmationsEstimates) {
+  fidelity::Verdict v;
+  fidelity::CandidateFit first;
+  first.candidate.name = "lag_damper";
+  first.candidate.params = {{"scale", 0.3, 3.0, 1.0}};
+  first.fitted = true;
+  first.values = {0.7};
+  v.fits.push_back(first);
+  v.named = {"lag_damper"};
+  v.confirmation.candidate = "lag_damper";
+  v.confirmation.named = true;
+  v.confirmation.reset_error_groups = 2;
+  v.confirmation.first_bic_gain = 12.5;
+  v.confirmation.bic_gain = 31.25;
+  v.confirmation.null_model = "inertia";
+  v.confirmation.fit = first;
+  v.confirmation.fit.values = {0.55};
+  v.confirmation.fit.sigma_joint = {0.05};
+  const std::string j = fidelity::verdict_json(v);
+  EXPECT_NE(j.find("{\"name\": \"lag_damper\", \"parameters\": {\"scale\": 0.55}, \"uncertainty\": {\"scale\": 0.05}"),
+            std::string::npos) << j;
+  EXPECT_NE(j.find("\"confirmation\": {\"name\": \"lag_damper\", \"reset_error_groups\": 2, \"first_bic_gain\": 12.5, "
+                   "\"bic_gain\": 31.25, \"named\": true, \"null_model\": \"inertia\"}"),
+            std::string::npos) << j;
+  // The candidate table keeps the first analysis's fit.
+  EXPECT_NE(j.find("\"parameters\": {\"scale\": 0.7}"), std::string::npos) << j;
 }

@@ -91,18 +91,33 @@ Scored run_blind(const fidelity::CaseOptions& co, int threads = 1, std::vector<s
               s.verdict.cost_before, s.verdict.cost_after);
   // "Below the margin" is reported exactly when nothing is named and the best physical candidate still lowers the
   // BIC below the null model's (the baseline or its best nuisance fit), by its gain, which is short of the margin.
+  // Such a candidate, and only such, gets the confirmation (refitted with the body-state reset errors dropped); it
+  // is named exactly when the confirmation's gain beats the margin, and then below_margin is empty.
   double null_bic = s.verdict.baseline.bic, best_bic = INFINITY;
   std::string best_name;
   for (const auto& f : s.verdict.fits)
     if (f.fitted && f.candidate.nuisance) null_bic = std::min(null_bic, f.bic);
     else if (f.fitted && f.bic < best_bic) best_bic = f.bic, best_name = f.candidate.name;
-  if (!s.verdict.named.empty() || !(best_bic < null_bic)) {
+  const auto& conf = s.verdict.confirmation;
+  if (best_bic < null_bic - opt.bic_margin || !(best_bic < null_bic)) {  // named at once, or no gain at all
     EXPECT_TRUE(s.verdict.below_margin.empty()) << s.verdict.below_margin;
+    EXPECT_TRUE(conf.candidate.empty()) << conf.candidate;
   } else {
-    EXPECT_EQ(s.verdict.below_margin, best_name);
-    EXPECT_NEAR(s.verdict.below_margin_gain, null_bic - best_bic, 1e-6);
-    EXPECT_LT(s.verdict.below_margin_gain, opt.bic_margin);
-    std::printf("  below the margin: %s, BIC gain %.1f\n", best_name.c_str(), s.verdict.below_margin_gain);
+    EXPECT_EQ(conf.candidate, best_name);
+    EXPECT_NEAR(conf.first_bic_gain, null_bic - best_bic, 1e-6);
+    EXPECT_LT(conf.first_bic_gain, opt.bic_margin);
+    EXPECT_EQ(conf.reset_error_groups, opt.reset_error_groups & ~1);
+    EXPECT_EQ(conf.named, conf.bic_gain > opt.bic_margin) << conf.bic_gain;
+    std::printf("  below the margin: %s, BIC gain %.1f; confirmation gain %.1f: %s\n", best_name.c_str(),
+                conf.first_bic_gain, conf.bic_gain, conf.named ? "named" : "not named");
+    if (conf.named) {
+      EXPECT_EQ(s.verdict.named, std::vector<std::string>{best_name});
+      EXPECT_TRUE(s.verdict.below_margin.empty()) << s.verdict.below_margin;
+    } else {
+      EXPECT_TRUE(s.verdict.named.empty());
+      EXPECT_EQ(s.verdict.below_margin, best_name);
+      EXPECT_NEAR(s.verdict.below_margin_gain, null_bic - best_bic, 1e-6);
+    }
   }
   for (const auto& f : s.verdict.fits)
     if (f.fitted)

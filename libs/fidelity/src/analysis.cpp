@@ -366,9 +366,9 @@ double corr(const std::vector<double>& a, const std::vector<double>& b) {
   return aa > 0 && bb > 0 ? ab / std::sqrt(aa * bb) : 0.0;
 }
 
-}  // namespace
-
-Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& opt) {
+// One analysis: baseline, nuisances, every requested candidate, ranking and words (run_fidelity adds the
+// confirmation of a below-margin candidate).
+Verdict analyse(const std::vector<Manoeuvre>& ms, const FidelityOptions& opt) {
   Verdict v;
   const flight::AircraftParams base = flight::load_aircraft(opt.aircraft_path, opt.overrides);
   Evaluator ev{ms, opt, opt.replay, {}, {}, {}};
@@ -812,6 +812,72 @@ Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& op
     v.summary.push_back(buf);
   }
   return v;
+}
+
+}  // namespace
+
+Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& opt) {
+  Verdict v = analyse(ms, opt);
+  if (v.below_margin.empty() || !opt.confirm_below_margin || !opt.estimate_reset_errors ||
+      !(opt.reset_error_groups & 1))
+    return v;
+  // The confirmation: the below-margin candidate and the nuisances only, with the body-state reset errors
+  // dropped (their freedom can take a slow signature away; see confirm_below_margin). The whole analysis again
+  // (delay, gust basis, effective samples, null model), so the candidate and its null model share one residual
+  // definition and the BIC gain means what it means in the first analysis.
+  FidelityOptions o2 = opt;
+  o2.reset_error_groups = opt.reset_error_groups & ~1;
+  o2.confirm_below_margin = false;
+  o2.candidates = {v.below_margin};
+  for (const auto& f : v.fits)
+    if (f.candidate.nuisance && f.fitted && !f.candidate.params.empty()) o2.candidates.push_back(f.candidate.name);
+  Verdict v2 = analyse(ms, o2);
+  Verdict::Confirmation c;
+  c.candidate = v.below_margin;
+  c.first_bic_gain = v.below_margin_gain;
+  c.reset_error_groups = o2.reset_error_groups;
+  c.named = !v2.named.empty();
+  c.null_model = v2.null_model;
+  for (const auto& f : v2.fits)
+    if (f.candidate.name == c.candidate) c.fit = f;
+  // The confirmation's null model as analyse chose it: the baseline or the lowest-BIC nuisance fit.
+  double null_bic = v2.baseline.bic;
+  for (const auto& f : v2.fits)
+    if (f.fitted && f.candidate.nuisance) null_bic = std::min(null_bic, f.bic);
+  c.bic_gain = c.fit.fitted ? null_bic - c.fit.bic : NAN;
+  char buf[512];
+  if (!c.named) {
+    std::snprintf(buf, sizeof buf,
+                  "Confirmation: refitted with the body-state reset errors dropped, %s lowers the information "
+                  "criterion by %.1f over the null model refitted the same way, short of the margin of %.0f: not "
+                  "named.",
+                  c.candidate.c_str(), c.bic_gain, opt.bic_margin);
+    v.summary.push_back(buf);
+    v.confirmation = std::move(c);
+    return v;
+  }
+  // Named by the confirmation: its numbers throughout, the first analysis's ranking and correlations kept.
+  std::vector<std::string> words;
+  for (const auto& s : v.summary)
+    if (s.rfind("No new physics", 0) != 0 && s.rfind("Below the margin", 0) != 0) words.push_back(s);
+  std::snprintf(buf, sizeof buf,
+                "Confirmed: %s lowered the information criterion by only %.1f (margin %.0f); refitted with the "
+                "body-state reset errors dropped (free per segment, they can take up a slow signature), it lowers it "
+                "by %.1f over the null model (%s) refitted the same way: named.",
+                c.candidate.c_str(), c.first_bic_gain, opt.bic_margin, c.bic_gain, c.null_model.c_str());
+  words.push_back(buf);
+  for (const auto& s : v2.summary)
+    if (s.rfind("Named effect", 0) == 0 || s.find("on its bound") != std::string::npos) words.push_back(s);
+  v2.summary = std::move(words);
+  // The plotted and tabulated baseline stays the first analysis's (its replays do not depend on the reset errors).
+  v2.baseline = v.baseline;
+  v2.baseline_runs = std::move(v.baseline_runs);
+  v2.metrics_before = std::move(v.metrics_before);
+  v2.pairs_before = std::move(v.pairs_before);
+  v2.fits = std::move(v.fits);
+  v2.correlation = std::move(v.correlation);
+  v2.confirmation = std::move(c);
+  return v2;
 }
 
 }  // namespace rotorsim::fidelity

@@ -30,13 +30,18 @@ const CandidateFit* fit_of(const Verdict& v, const std::string& name) {
     if (f.candidate.name == name) return &f;
   return nullptr;
 }
+// A named effect's estimates: the confirmation's fit when the confirmation named it, else its ranked fit.
+const CandidateFit* named_fit(const Verdict& v, const std::string& name) {
+  if (v.confirmation.named && v.confirmation.candidate == name) return &v.confirmation.fit;
+  return fit_of(v, name);
+}
 }  // namespace
 
 std::string verdict_json(const Verdict& v) {
   std::ostringstream s;
   s << "{\n  \"effects\": [";
   for (std::size_t i = 0; i < v.named.size(); ++i) {
-    const CandidateFit* f = fit_of(v, v.named[i]);
+    const CandidateFit* f = named_fit(v, v.named[i]);
     s << (i ? ", " : "") << "{\"name\": " << q(v.named[i]) << ", \"parameters\": {";
     for (std::size_t k = 0; k < f->candidate.params.size(); ++k)
       s << (k ? ", " : "") << q(f->candidate.params[k].name) << ": " << jnum(f->values[k]);
@@ -69,6 +74,12 @@ std::string verdict_json(const Verdict& v) {
   s << "],\n  \"separating_manoeuvre\": " << q(v.separating_manoeuvre) << ",\n  \"below_margin\": ";
   if (v.below_margin.empty()) s << "null";
   else s << "{\"name\": " << q(v.below_margin) << ", \"bic_gain\": " << jnum(v.below_margin_gain) << "}";
+  s << ",\n  \"confirmation\": ";
+  if (v.confirmation.candidate.empty()) s << "null";
+  else
+    s << "{\"name\": " << q(v.confirmation.candidate) << ", \"reset_error_groups\": " << v.confirmation.reset_error_groups
+      << ", \"first_bic_gain\": " << jnum(v.confirmation.first_bic_gain) << ", \"bic_gain\": " << jnum(v.confirmation.bic_gain)
+      << ", \"named\": " << (v.confirmation.named ? "true" : "false") << ", \"null_model\": " << q(v.confirmation.null_model) << "}";
   s << ",\n  \"n_effective\": " << jnum(v.n_effective)
     << ",\n  \"candidates\": [";
   for (std::size_t i = 0; i < v.fits.size(); ++i) {
@@ -191,7 +202,10 @@ if keys:
   else r << "**Named effect: " << v.named[0] << "**";
   r << " Cost J_time (mean squared normalised residual) " << jnum(v.cost_before) << " -> " << jnum(v.cost_after)
     << "; delay " << jnum(v.delay_s * 1000) << " ms; effective independent samples " << jnum(v.n_effective) << ".\n\n";
-  if (const CandidateFit* f = v.named.empty() ? nullptr : fit_of(v, v.named[0]);
+  if (v.confirmation.named)
+    r << "Costs, delay and nuisances are the confirmation's (residuals with only the cyclic-lag reset errors "
+         "removed, before and after alike); the candidate table below is the first analysis's.\n\n";
+  if (const CandidateFit* f = v.named.empty() ? nullptr : named_fit(v, v.named[0]);
       f && !f->candidate.params.empty() && !f->sigma_joint.empty()) {
     r << "- " << f->candidate.params[0].name << " = " << jnum(f->values[0]) << ", Cramer-Rao sigma "
       << jnum(f->sigma_joint[0]) << " with the delay and the nuisances free (" << jnum(f->sigma.empty() ? NAN : f->sigma[0])
@@ -201,6 +215,14 @@ if keys:
     r << ".\n";
   }
   for (const auto& [a, b] : v.not_separable) r << "- Not separable: " << a << " and " << b << ". Separating manoeuvre: " << v.separating_manoeuvre << "\n";
+  if (const auto& c = v.confirmation; !c.candidate.empty()) {
+    r << "\n## Confirmation of the below-margin candidate\n\n" << c.candidate << " lowered the BIC by " << jnum(c.first_bic_gain)
+      << " in the first analysis, below the margin of " << jnum(opt.bic_margin)
+      << ". Refitted with the null model, both with the reset errors of groups " << c.reset_error_groups
+      << " only (the body-state reset errors dropped): BIC gain " << jnum(c.bic_gain) << " over the null model ("
+      << c.null_model << "), " << (c.named ? "above the margin: named." : "short of the margin: not named.")
+      << " Candidate cost " << jnum(c.fit.cost) << ", delay " << jnum(c.fit.delay_s * 1000) << " ms.\n";
+  }
   r << "\n## Candidates\n\n| candidate | status | parameter | estimate | CR sigma (parameter alone) | cost | reduction % | BIC | delay ms |\n|---|---|---|---|---|---|---|---|---|\n";
   r << "| baseline (delay only) | fitted | | | | " << jnum(v.baseline.cost) << " | 0 | " << jnum(v.baseline.bic) << " | " << jnum(v.baseline.delay_s * 1000) << " |\n";
   for (const auto& f : v.fits) {

@@ -220,6 +220,12 @@ struct FidelityOptions {
   /// its own single fit; true: at the joint mass+inertia fit (the best point of the candidate's nuisance space, so
   /// the candidate's grid at its neutral value is that fit; docs/fidelity.md, "Rigging seed 7006 and where a candidate's nuisances start").
   bool nuisances_from_joint_fit = false;
+  /// A below-the-margin candidate (see Verdict::below_margin) gets a second look: the null model and that
+  /// candidate alone refitted with the body-state reset errors dropped (reset_error_groups without bit 1), and
+  /// named if it then beats the margin. Those errors are free per segment and uncounted by the BIC, and within a
+  /// 1 s segment a slow signature (CH-124 blade flex in roll) looks like a noise-sized reset error, so they can
+  /// take it away; with them dropped, null cases stay far below the margin (docs/fidelity.md, "The confirmation").
+  bool confirm_below_margin = true;
   int threads = 1;                          ///< 1 or 2 workers (trims per speed, replays per manoeuvre; each its own FlightModel)
 };
 struct Verdict {
@@ -231,10 +237,22 @@ struct Verdict {
   std::vector<std::pair<std::string, std::string>> not_separable;
   std::string separating_manoeuvre;
   /// With no effect named: the best physical candidate if it lowers the BIC at all, but by less than the margin
-  /// (empty name otherwise). Neither named nor ruled out: these recordings cannot tell it from the noise and the
+  /// (empty name otherwise; empty too when the confirmation named it). Neither named nor ruled out: these recordings cannot tell it from the noise and the
   /// turbulence (null cases reach such gains), so the report names the manoeuvre that would show it.
   std::string below_margin;
   double below_margin_gain = 0;
+  /// The second look at a below-margin candidate (FidelityOptions::confirm_below_margin); candidate empty when
+  /// none was run. When it names the candidate, the verdict's costs, delay, nuisances and improved runs are the
+  /// confirmation's (one residual definition for before and after) and `fits` stays the first analysis's ranking.
+  struct Confirmation {
+    std::string candidate;
+    int reset_error_groups = 0;  ///< the reset errors it estimated
+    double first_bic_gain = 0;   ///< its BIC gain in the first analysis (below the margin)
+    double bic_gain = 0;         ///< its BIC gain over the null model refitted the same way
+    bool named = false;
+    std::string null_model;
+    CandidateFit fit;  ///< the candidate's fit in the confirmation (the named effect's estimates when named)
+  } confirmation;
   std::map<std::string, double> nuisance_values;  ///< fitted nuisance scales (mass, inertia) in the final model
   std::vector<std::string> nuisance_at_bound;     ///< nuisances of the final model fitted onto a bound (a symptom)
   std::string null_model = "none";         ///< the no-new-physics model: "none" (delay only), "mass", "inertia" or "mass+inertia"
