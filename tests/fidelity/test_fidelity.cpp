@@ -399,6 +399,7 @@ TEST(FidelityVerdict, ConfirmedEffectTakesTheConfirmationsEstimates) {
   v.confirmation.first_bic_gain = 12.5;
   v.confirmation.bic_gain = 31.25;
   v.confirmation.null_model = "inertia";
+  v.confirmation.first_null_model = "mass";
   v.confirmation.fit = first;
   v.confirmation.fit.values = {0.55};
   v.confirmation.fit.sigma_joint = {0.05};
@@ -406,7 +407,7 @@ TEST(FidelityVerdict, ConfirmedEffectTakesTheConfirmationsEstimates) {
   EXPECT_NE(j.find("{\"name\": \"lag_damper\", \"parameters\": {\"scale\": 0.55}, \"uncertainty\": {\"scale\": 0.05}"),
             std::string::npos) << j;
   EXPECT_NE(j.find("\"confirmation\": {\"name\": \"lag_damper\", \"reset_error_groups\": 2, \"first_bic_gain\": 12.5, "
-                   "\"bic_gain\": 31.25, \"named\": true, \"null_model\": \"inertia\"}"),
+                   "\"bic_gain\": 31.25, \"named\": true, \"null_model\": \"inertia\", \"first_null_model\": \"mass\"}"),
             std::string::npos) << j;
   // The candidate table keeps the first analysis's fit.
   EXPECT_NE(j.find("\"parameters\": {\"scale\": 0.7}"), std::string::npos) << j;

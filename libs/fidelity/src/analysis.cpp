@@ -633,7 +633,7 @@ Verdict analyse(const std::vector<Manoeuvre>& ms, const FidelityOptions& opt) {
   const Records e_null_rec = ev.residuals(null_runs, null_delay);
   for (const Candidate& c : library) {
     if (c.nuisance || skipped(c)) continue;
-    CandidateFit f = fit_one(c, cand_nu, e_null_rec);
+    CandidateFit f = fit_one(c, cand_nu, e_null_rec, opt.refit_switch_nuisances && c.params.empty());
     f.bic = bic(f.nll, 1 + static_cast<int>(cand_nu.c.size() + c.params.size()));
     if (!cand_nu.c.empty()) {
       f.note = "fitted together with the nuisances";
@@ -838,6 +838,7 @@ Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& op
   c.reset_error_groups = o2.reset_error_groups;
   c.named = !v2.named.empty();
   c.null_model = v2.null_model;
+  c.first_null_model = v.null_model;
   for (const auto& f : v2.fits)
     if (f.candidate.name == c.candidate) c.fit = f;
   // The confirmation's null model as analyse chose it: the baseline or the lowest-BIC nuisance fit.

@@ -79,7 +79,8 @@ std::string verdict_json(const Verdict& v) {
   else
     s << "{\"name\": " << q(v.confirmation.candidate) << ", \"reset_error_groups\": " << v.confirmation.reset_error_groups
       << ", \"first_bic_gain\": " << jnum(v.confirmation.first_bic_gain) << ", \"bic_gain\": " << jnum(v.confirmation.bic_gain)
-      << ", \"named\": " << (v.confirmation.named ? "true" : "false") << ", \"null_model\": " << q(v.confirmation.null_model) << "}";
+      << ", \"named\": " << (v.confirmation.named ? "true" : "false") << ", \"null_model\": " << q(v.confirmation.null_model)
+      << ", \"first_null_model\": " << q(v.confirmation.first_null_model) << "}";
   s << ",\n  \"n_effective\": " << jnum(v.n_effective)
     << ",\n  \"candidates\": [";
   for (std::size_t i = 0; i < v.fits.size(); ++i) {
@@ -195,7 +196,9 @@ if keys:
       << " s (read at t + delay); residuals are the response within each segment.";
   else
     r << "one open-loop replay from the trim.";
-  r << " Null model (no new physics): " << v.null_model << ".\n\n## Summary\n\n";
+  r << " Null model (no new physics): " << v.null_model;
+  if (v.confirmation.named) r << " (the confirmation's; the first analysis's, in the candidate table: " << v.confirmation.first_null_model << ")";
+  r << ".\n\n## Summary\n\n";
   for (const auto& s : v.summary) r << "- " << s << "\n";
   r << "\n## Verdict\n\n";
   if (v.named.empty()) r << "**No new physics.**";

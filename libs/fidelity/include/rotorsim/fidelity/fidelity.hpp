@@ -226,6 +226,11 @@ struct FidelityOptions {
   /// 1 s segment a slow signature (CH-124 blade flex in roll) looks like a noise-sized reset error, so they can
   /// take it away; with them dropped, null cases stay far below the margin (docs/fidelity.md, "The confirmation").
   bool confirm_below_margin = true;
+  /// Refit the nuisance scales with a switch candidate on (blade_flex, ground_effect: a subplex over them, as the
+  /// parameter candidates get). Off: a switch is evaluated at the null model's nuisances, which on the baseline may
+  /// already have taken up part of the effect (measured: docs/fidelity.md, "Blade flex on the CH-124 and the
+  /// inertia nuisance"). Off by default until the board is rerun with it.
+  bool refit_switch_nuisances = false;
   int threads = 1;                          ///< 1 or 2 workers (trims per speed, replays per manoeuvre; each its own FlightModel)
 };
 struct Verdict {
@@ -250,7 +255,8 @@ struct Verdict {
     double first_bic_gain = 0;   ///< its BIC gain in the first analysis (below the margin)
     double bic_gain = 0;         ///< its BIC gain over the null model refitted the same way
     bool named = false;
-    std::string null_model;
+    std::string null_model;        ///< the confirmation's null model (the verdict's null_model when it names)
+    std::string first_null_model;  ///< the first analysis's (the candidate table's)
     CandidateFit fit;  ///< the candidate's fit in the confirmation (the named effect's estimates when named)
   } confirmation;
   std::map<std::string, double> nuisance_values;  ///< fitted nuisance scales (mass, inertia) in the final model
