@@ -35,7 +35,8 @@ const char* kFidelityUsage = R"(usage: rotorsim fidelity --aircraft NAME|FILE --
   --no-reset-error-estimate  do not estimate each segment's initial-state errors (body states, rotor speed, cyclic lag)
   --reset-error-groups N     which initial states to estimate (bits: 1 body states and rotor speed, 2 cyclic lag,
                        4 cyclic flap, 8 inflow; default 3)
-  --refit-switch       refit the mass and inertia scales with a switch candidate (blade_flex, ground_effect) on
+  --no-refit-switch    evaluate a switch candidate (blade_flex, ground_effect) at the null model's mass and
+                       inertia scales instead of refitting them with the switch on
   --no-confirm         no second look at a below-margin candidate (by default it and the null model are refitted
                        with the body-state reset errors dropped, and it is named if it then beats the margin)
   --set KEY=VALUE      baseline model override (repeatable)
@@ -71,7 +72,7 @@ int cmd_fidelity(int argc, char** argv) {
   Args a(argc, argv, 2,
          {"--aircraft", "--recording", "--mapping", "--trim-speed-kt", "--height-agl-m", "--candidates", "--out",
           "--max-evals", "--bic-margin", "--threads", "--segment-s", "--reset-window", "--reset-fit", "--nuisance-start", "--reset-error-groups", "--set"},
-         {"--help", "--no-gust-estimate", "--no-reset-error-estimate", "--no-confirm", "--refit-switch"});
+         {"--help", "--no-gust-estimate", "--no-reset-error-estimate", "--no-confirm", "--no-refit-switch"});
   if (a.flag("--help")) {
     std::cout << kFidelityUsage;
     return 0;
@@ -107,7 +108,7 @@ int cmd_fidelity(int argc, char** argv) {
     opt.reset_error_groups = static_cast<int>(g);
   }
   opt.confirm_below_margin = !a.flag("--no-confirm");
-  opt.refit_switch_nuisances = a.flag("--refit-switch");
+  opt.refit_switch_nuisances = !a.flag("--no-refit-switch");
   opt.threads = std::clamp(static_cast<int>(a.num_or("--threads", 1)), 1, 2);
   std::vector<std::string> files;
   for (const auto& r : split(a.str("--recording"))) {

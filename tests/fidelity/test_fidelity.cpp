@@ -189,6 +189,45 @@ TEST(FidelityVerdict, NuisanceOnItsBoundIsReported) {
                           [](const std::string& l) { return l.find("mass scale is on its bound") != std::string::npos; }));
 }
 
+// A switch candidate gets its nuisance scales refitted with the switch on (FidelityOptions::refit_switch_nuisances),
+// except when it changes nothing on the recordings: ground effect at 1000 m gives the nuisance-only likelihood bit
+// for bit, so it is evaluated once and says so; blade flex does change the replay and gets the subplex.
+TEST(FidelityVerdict, SwitchThatChangesNothingIsNotRefitted) {
+  const std::string path = flight::resolve_aircraft_path("ch124");
+  const auto base = flight::load_aircraft(path);
+  const auto tr = flight::trim(base, flight::TrimCondition{});
+  ASSERT_TRUE(tr.converged);
+  flight::FlightModel model(base);
+  flight::apply_trim(model, tr);
+  const auto in = flight::InputProgram::parse("3211:channel=lateral,amplitude_pct=3,start_s=1,width_s=0.4");
+  const std::string file = tmp("switch.csv");
+  {
+    flight::RecordingWriter w(file);
+    while (model.time_s() < 4.0) {
+      model.step(in.at(model.time_s(), tr.controls));
+      w.write(model.outputs());
+    }
+  }
+  fidelity::FidelityOptions opt;
+  opt.aircraft_path = path;
+  opt.candidates = {"mass", "inertia", "ground_effect", "blade_flex"};
+  opt.max_evaluations = 4;
+  ASSERT_TRUE(opt.refit_switch_nuisances);  // the default
+  const auto v = fidelity::run_fidelity({fidelity::prepare_manoeuvre(fidelity::import_recording(file), 0.0)}, opt);
+  auto fit = [&](const std::string& name) {
+    for (const auto& f : v.fits)
+      if (f.candidate.name == name) return f;
+    ADD_FAILURE() << name << " not fitted";
+    return fidelity::CandidateFit{};
+  };
+  const auto ge = fit("ground_effect"), flex = fit("blade_flex");
+  EXPECT_EQ(ge.evaluations, 1);
+  EXPECT_NE(ge.note.find("changes nothing"), std::string::npos) << ge.note;
+  EXPECT_GT(flex.evaluations, 1);
+  EXPECT_EQ(flex.note.find("changes nothing"), std::string::npos) << flex.note;
+  EXPECT_TRUE(v.named.empty());  // the model's own recording: nothing to name
+}
+
 // The output-delay likelihood of the multiple-shooting replay peaks at the recording's delay. A 48.6 ms delay
 // (seed 1) sits just past a multiple of the 40 ms sample interval: when every segment was reset at the same
 // model time whatever the delay, crossing 40 ms moved a sample from just after one reset to just before the

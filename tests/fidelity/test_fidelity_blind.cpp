@@ -98,6 +98,8 @@ Scored run_blind(const fidelity::CaseOptions& co, int threads = 1, std::vector<s
   for (const auto& f : s.verdict.fits)
     if (f.fitted && f.candidate.nuisance) null_bic = std::min(null_bic, f.bic);
     else if (f.fitted && f.bic < best_bic) best_bic = f.bic, best_name = f.candidate.name;
+  if (s.verdict.confirmation.named) EXPECT_TRUE(std::isfinite(s.verdict.null_bic));  // the confirmation's null model
+  else EXPECT_EQ(s.verdict.null_bic, null_bic);  // the null model is the lowest-BIC of the baseline and the nuisance fits
   const auto& conf = s.verdict.confirmation;
   if (best_bic < null_bic - opt.bic_margin || !(best_bic < null_bic)) {  // named at once, or no gain at all
     EXPECT_TRUE(s.verdict.below_margin.empty()) << s.verdict.below_margin;

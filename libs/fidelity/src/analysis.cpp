@@ -422,7 +422,11 @@ Verdict analyse(const std::vector<Manoeuvre>& ms, const FidelityOptions& opt) {
   // Fits one candidate together with the null model's nuisances (mass and/or inertia scale), so a nuisance
   // cannot keep the part of the effect it absorbed on the baseline: a grid over the candidate's parameter at the
   // null model's nuisance values, then a bounded subplex over (parameter, nuisances). A switch (no parameter) is
-  // evaluated at the null model's nuisances, unless `refit_switch` (the null model's own joint fit).
+  // evaluated at the null model's nuisances, unless `refit_switch`: then the nuisances get the subplex the joint
+  // nuisance fit gets, except when the switch changes nothing here (its likelihood equals, bit for bit, the
+  // nuisance-only model's at the same nuisance values: ground effect flown out of ground effect).
+  // The nuisance-only likelihood at each nuisance point evaluated so far (name -> value), for that test.
+  std::map<std::map<std::string, double>, double> nll_nuisances_only;
   struct Nuisances {
     std::vector<const Candidate*> c;
     std::vector<double> x;
@@ -464,13 +468,30 @@ Verdict analyse(const std::vector<Manoeuvre>& ms, const FidelityOptions& opt) {
         std::fprintf(stderr, " nll=%.2f d=%.1f ms\n", j, d * 1e3);
       }
       seen[key] = j;
+      if (c.nuisance) {
+        std::map<std::string, double> at;
+        if (!x.empty()) at[c.name] = x[0];
+        for (std::size_t k = 0; k < nu.c.size(); ++k) at[nu.c[k]->name] = xn[k];
+        nll_nuisances_only[at] = j;
+      }
       return j;
     };
+    // True when the switch c, evaluated at the nuisances nu.x, gave the nuisance-only likelihood exactly.
+    auto switch_changes_nothing = [&] {
+      std::map<std::string, double> at;
+      for (std::size_t k = 0; k < nu.c.size(); ++k) at[nu.c[k]->name] = nu.x[k];
+      const auto it = nll_nuisances_only.find(at);
+      return !c.nuisance && it != nll_nuisances_only.end() && it->second == best_nll;
+    };
     const std::size_t np = c.params.size();
-    const std::size_t dim = (np || refit_switch) ? np + nu.c.size() : 0;
+    std::size_t dim = (np || refit_switch) ? np + nu.c.size() : 0;
     double gx = 0;  // the grid's best point, in the search coordinate
     if (np == 0) {
       eval({}, nu.x);
+      if (dim > 0 && switch_changes_nothing()) {
+        dim = 0;
+        f.note = "changes nothing on these recordings (the nuisance-only likelihood exactly): not refitted";
+      }
     } else {
       // A 5-point grid over the bounds (the profile need not be unimodal), then 3 steps of successive parabolic
       // interpolation on the parameter alone: a subplex started on a grid point with a few evaluations in 3-D
@@ -635,7 +656,7 @@ Verdict analyse(const std::vector<Manoeuvre>& ms, const FidelityOptions& opt) {
     if (c.nuisance || skipped(c)) continue;
     CandidateFit f = fit_one(c, cand_nu, e_null_rec, opt.refit_switch_nuisances && c.params.empty());
     f.bic = bic(f.nll, 1 + static_cast<int>(cand_nu.c.size() + c.params.size()));
-    if (!cand_nu.c.empty()) {
+    if (!cand_nu.c.empty() && f.note.empty()) {
       f.note = "fitted together with the nuisances";
       for (std::size_t k = 0; k < cand_nu.c.size(); ++k)
         f.note += " " + cand_nu.c[k]->name + " " + std::to_string(f.nuisance_values.at(k));
@@ -741,6 +762,7 @@ Verdict analyse(const std::vector<Manoeuvre>& ms, const FidelityOptions& opt) {
   for (std::size_t k = 0; k < final_nu.c.size() && k < final_nuisance.size(); ++k)
     v.nuisance_values[final_nu.c[k]->name] = final_nuisance[k];
   v.null_model = null_name;
+  v.null_bic = null_bic;
   for (std::size_t i = 0; i < ms.size(); ++i) {
     auto tm = time_metrics(ms[i], v.improved_runs[i], v.delay_s);
     v.metrics_after.insert(v.metrics_after.end(), tm.begin(), tm.end());
@@ -841,11 +863,7 @@ Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& op
   c.first_null_model = v.null_model;
   for (const auto& f : v2.fits)
     if (f.candidate.name == c.candidate) c.fit = f;
-  // The confirmation's null model as analyse chose it: the baseline or the lowest-BIC nuisance fit.
-  double null_bic = v2.baseline.bic;
-  for (const auto& f : v2.fits)
-    if (f.fitted && f.candidate.nuisance) null_bic = std::min(null_bic, f.bic);
-  c.bic_gain = c.fit.fitted ? null_bic - c.fit.bic : NAN;
+  c.bic_gain = c.fit.fitted ? v2.null_bic - c.fit.bic : NAN;
   char buf[512];
   if (!c.named) {
     std::snprintf(buf, sizeof buf,
@@ -860,7 +878,8 @@ Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& op
   // Named by the confirmation: its numbers throughout, the first analysis's ranking and correlations kept.
   std::vector<std::string> words;
   for (const auto& s : v.summary)
-    if (s.rfind("No new physics", 0) != 0 && s.rfind("Below the margin", 0) != 0) words.push_back(s);
+    if (s.rfind("No new physics", 0) != 0 && s.rfind("Below the margin", 0) != 0 && s.find("on its bound") == std::string::npos)
+      words.push_back(s);  // the bound lines are the confirmation's (its nuisances are the verdict's)
   std::snprintf(buf, sizeof buf,
                 "Confirmed: %s lowered the information criterion by only %.1f (margin %.0f); refitted with the "
                 "body-state reset errors dropped (free per segment, they can take up a slow signature), it lowers it "

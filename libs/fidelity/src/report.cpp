@@ -97,7 +97,8 @@ std::string verdict_json(const Verdict& v) {
     }
     s << "}";
   }
-  s << "],\n  \"baseline_bic\": " << jnum(v.baseline.bic) << ",\n  \"null_model\": " << q(v.null_model) << "\n}\n";
+  s << "],\n  \"baseline_bic\": " << jnum(v.baseline.bic) << ",\n  \"null_model\": " << q(v.null_model)
+    << ",\n  \"null_bic\": " << jnum(v.null_bic) << "\n}\n";
   return s.str();
 }
 

@@ -229,8 +229,9 @@ struct FidelityOptions {
   /// Refit the nuisance scales with a switch candidate on (blade_flex, ground_effect: a subplex over them, as the
   /// parameter candidates get). Off: a switch is evaluated at the null model's nuisances, which on the baseline may
   /// already have taken up part of the effect (measured: docs/fidelity.md, "Blade flex on the CH-124 and the
-  /// inertia nuisance"). Off by default until the board is rerun with it.
-  bool refit_switch_nuisances = false;
+  /// inertia nuisance"; on the CH-124 flex seeds 8002-8015 the switch's BIC gain rose by 0.3-23.5, on nulls it
+  /// stayed -27..-65). A switch that changes nothing on the recordings is not refitted.
+  bool refit_switch_nuisances = true;
   int threads = 1;                          ///< 1 or 2 workers (trims per speed, replays per manoeuvre; each its own FlightModel)
 };
 struct Verdict {
@@ -262,6 +263,7 @@ struct Verdict {
   std::map<std::string, double> nuisance_values;  ///< fitted nuisance scales (mass, inertia) in the final model
   std::vector<std::string> nuisance_at_bound;     ///< nuisances of the final model fitted onto a bound (a symptom)
   std::string null_model = "none";         ///< the no-new-physics model: "none" (delay only), "mass", "inertia" or "mass+inertia"
+  double null_bic = 0;                     ///< its BIC: a physical candidate's gain is null_bic - its BIC
   std::map<std::string, double> bias;      ///< channel -> recorded quiet mean minus the model's trim value
   double cost_before = 0, cost_after = 0, delay_s = 0, n_effective = 0;
   std::map<std::string, std::map<std::string, double>> correlation;  ///< sensitivity-vector correlation
