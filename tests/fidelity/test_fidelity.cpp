@@ -193,27 +193,14 @@ TEST(FidelityVerdict, NuisanceOnItsBoundIsReported) {
 // except when it changes nothing on the recordings: ground effect at 1000 m gives the nuisance-only likelihood bit
 // for bit, so it is evaluated once and says so; blade flex does change the replay and gets the subplex.
 TEST(FidelityVerdict, SwitchThatChangesNothingIsNotRefitted) {
+  const auto own = own_recording("3211:channel=lateral,amplitude_pct=3,start_s=1,width_s=0.4", "switch.csv");
   const std::string path = flight::resolve_aircraft_path("ch124");
-  const auto base = flight::load_aircraft(path);
-  const auto tr = flight::trim(base, flight::TrimCondition{});
-  ASSERT_TRUE(tr.converged);
-  flight::FlightModel model(base);
-  flight::apply_trim(model, tr);
-  const auto in = flight::InputProgram::parse("3211:channel=lateral,amplitude_pct=3,start_s=1,width_s=0.4");
-  const std::string file = tmp("switch.csv");
-  {
-    flight::RecordingWriter w(file);
-    while (model.time_s() < 4.0) {
-      model.step(in.at(model.time_s(), tr.controls));
-      w.write(model.outputs());
-    }
-  }
   fidelity::FidelityOptions opt;
   opt.aircraft_path = path;
   opt.candidates = {"mass", "inertia", "ground_effect", "blade_flex"};
   opt.max_evaluations = 4;
   ASSERT_TRUE(opt.refit_switch_nuisances);  // the default
-  const auto v = fidelity::run_fidelity({fidelity::prepare_manoeuvre(fidelity::import_recording(file), 0.0)}, opt);
+  const auto v = fidelity::run_fidelity({fidelity::prepare_manoeuvre(fidelity::import_recording(own.file), 0.0)}, opt);
   auto fit = [&](const std::string& name) {
     for (const auto& f : v.fits)
       if (f.candidate.name == name) return f;
