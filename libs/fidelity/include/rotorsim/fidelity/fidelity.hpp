@@ -228,9 +228,9 @@ struct FidelityOptions {
   bool confirm_below_margin = true;
   /// Refit the nuisance scales with a switch candidate on (blade_flex, ground_effect: a subplex over them, as the
   /// parameter candidates get). Off: a switch is evaluated at the null model's nuisances, which on the baseline may
-  /// already have taken up part of the effect (measured: docs/fidelity.md, "Blade flex on the CH-124 and the
-  /// inertia nuisance"; on the CH-124 flex seeds 8002-8015 the switch's BIC gain rose by 0.3-23.5, on nulls it
-  /// stayed -27..-65). A switch that changes nothing on the recordings is not refitted.
+  /// already have taken up part of the effect (measured: docs/fidelity.md, "Blade flex on the CH-124: the
+  /// initial-state estimate, the confirmation and the nuisances"; on the CH-124 flex seeds 8002-8015 the switch's
+  /// BIC gain rose by 0.3-23.5). A switch that changes nothing on the recordings is not refitted.
   bool refit_switch_nuisances = true;
   int threads = 1;                          ///< 1 or 2 workers (trims per speed, replays per manoeuvre; each its own FlightModel)
 };
