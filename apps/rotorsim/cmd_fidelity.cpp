@@ -35,6 +35,11 @@ const char* kFidelityUsage = R"(usage: rotorsim fidelity --aircraft NAME|FILE --
   --no-reset-error-estimate  do not estimate each segment's initial-state errors (body states, rotor speed, cyclic lag)
   --reset-error-groups N     which initial states to estimate (bits: 1 body states and rotor speed, 2 cyclic lag,
                        4 cyclic flap, 8 inflow; default 3)
+  --antialias-hz F     the recording's anti-alias filter: a 4-pole Butterworth low-pass, -3 dB at F Hz, on every
+                       response channel before sampling (as fidelity-case --antialias-hz writes); the replay
+                       filters the model the same way (default 0: recorded unfiltered)
+  --control-advance-ms A  a known lag of the recorded controls behind the responses: the replay applies at t the
+                       controls recorded at t + A (default 0)
   --no-refit-switch    evaluate a switch candidate (blade_flex, ground_effect) at the null model's mass and
                        inertia scales instead of refitting them with the switch on
   --no-confirm         no second look at a below-margin candidate (by default it and the null model are refitted
@@ -55,6 +60,8 @@ const char* kCaseUsage = R"(usage: rotorsim fidelity-case --out DIR --truth FILE
   --amplitude-scale K  input amplitudes 3 % cyclic/collective, 4 % pedal, times K (default 1)
   --start-s S          manoeuvre start time, in [0.5, 1.5] s (default 1: every step on a 25 Hz sample instant)
   --height-agl-m H     CG height above the ground of the truth's trim (default 1000; recorded as h_agl_m)
+  --antialias-hz F     data-system anti-alias filter on every response channel before sampling: 4-pole
+                       Butterworth, -3 dB at F Hz (default 0: sampled unfiltered, N/rev vibration folds in)
   --set KEY=VALUE      the model the tool will be given (repeatable); the truth is it with the effect on.
                        ground_effect: --set main_rotor.effects.ground_effect=false --height-agl-m 4 (in ground effect)
 )";
@@ -71,7 +78,7 @@ std::vector<std::string> split(const std::string& s) {
 int cmd_fidelity(int argc, char** argv) {
   Args a(argc, argv, 2,
          {"--aircraft", "--recording", "--mapping", "--trim-speed-kt", "--height-agl-m", "--candidates", "--out",
-          "--max-evals", "--bic-margin", "--threads", "--segment-s", "--reset-window", "--reset-fit", "--nuisance-start", "--reset-error-groups", "--set"},
+          "--max-evals", "--bic-margin", "--threads", "--segment-s", "--reset-window", "--reset-fit", "--nuisance-start", "--reset-error-groups", "--antialias-hz", "--control-advance-ms", "--set"},
          {"--help", "--no-gust-estimate", "--no-reset-error-estimate", "--no-confirm", "--no-refit-switch"});
   if (a.flag("--help")) {
     std::cout << kFidelityUsage;
@@ -85,6 +92,11 @@ int cmd_fidelity(int argc, char** argv) {
   opt.replay.height_agl_m = a.num_or("--height-agl-m", 1000.0);
   opt.replay.segment_s = a.num_or("--segment-s", 1.0);
   if (opt.replay.segment_s < 0) throw UsageError("--segment-s must be >= 0 (0: one open-loop replay)");
+  opt.replay.antialias_hz = a.num_or("--antialias-hz", 0.0);
+  if (!(opt.replay.antialias_hz == 0.0 || (opt.replay.antialias_hz >= 0.5 && opt.replay.antialias_hz <= 100.0)))
+    throw UsageError("--antialias-hz must be 0 (none) or in [0.5, 100] Hz");
+  opt.replay.control_advance_s = 1e-3 * a.num_or("--control-advance-ms", 0.0);
+  if (!(std::abs(opt.replay.control_advance_s) <= 0.1)) throw UsageError("--control-advance-ms must be in [-100, 100]");
   if (a.has("--reset-fit")) {
     const std::string fit = a.str("--reset-fit");
     if (fit != "linear" && fit != "quadratic") throw UsageError("--reset-fit must be linear or quadratic, not '" + fit + "'");
@@ -144,7 +156,7 @@ int cmd_fidelity(int argc, char** argv) {
 
 int cmd_fidelity_case(int argc, char** argv) {
   Args a(argc, argv, 2, {"--out", "--truth", "--aircraft", "--effect", "--seed", "--speeds-kt", "--manoeuvres", "--axes", "--sample-hz",
-          "--turbulence-mps", "--amplitude-scale", "--start-s", "--height-agl-m", "--set"}, {"--help"});
+          "--turbulence-mps", "--amplitude-scale", "--start-s", "--height-agl-m", "--antialias-hz", "--set"}, {"--help"});
   if (a.flag("--help")) {
     std::cout << kCaseUsage;
     return 0;
@@ -161,6 +173,9 @@ int cmd_fidelity_case(int argc, char** argv) {
   o.amplitude_scale = a.num_or("--amplitude-scale", o.amplitude_scale);
   o.height_agl_m = a.num_or("--height-agl-m", o.height_agl_m);
   o.start_s = a.num_or("--start-s", o.start_s);
+  o.antialias_hz = a.num_or("--antialias-hz", o.antialias_hz);
+  if (!(o.antialias_hz == 0.0 || (o.antialias_hz >= 0.5 && o.antialias_hz <= 100.0)))
+    throw UsageError("--antialias-hz must be 0 (none) or in [0.5, 100] Hz");
   for (const auto& s : a.all("--set")) o.overrides.push_back(rotorsim::config::parse_override(s));
   if (!(o.height_agl_m >= 0.0 && o.height_agl_m <= 20000.0)) throw UsageError("--height-agl-m must be in [0, 20000]");
   if (!(o.amplitude_scale > 0.0 && o.amplitude_scale <= 5.0)) throw UsageError("--amplitude-scale must be in (0, 5]");

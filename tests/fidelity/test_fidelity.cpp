@@ -46,6 +46,16 @@ OwnRecording own_recording(const std::string& input_spec, const std::string& nam
   }
   return o;
 }
+// A small concealed-effect case for the unit tests: hover only, the given axes, recorded at 25 Hz.
+fidelity::CaseOptions hover_case(const std::string& effect, unsigned seed, std::vector<std::string> axes) {
+  fidelity::CaseOptions co;
+  co.effect = effect;
+  co.seed = seed;
+  co.speeds_kt = {0.0};
+  co.axes = std::move(axes);
+  co.sample_hz = 25.0;
+  return co;
+}
 }  // namespace
 
 TEST(FidelityReplay, ReplayOfTheModelsOwnRecordingReproducesIt) {
@@ -78,12 +88,7 @@ TEST(FidelityReplay, MultipleShootingReproducesAndTracksTurbulence) {
   ASSERT_TRUE(so.ok) << so.why;
   for (const auto& x : fidelity::time_metrics(mo, so, 0.0))
     EXPECT_LT(x.nrms, x.channel.find("mps2") != std::string::npos ? 0.2 : 0.07) << x.channel;
-  fidelity::CaseOptions co;
-  co.effect = "none";
-  co.seed = 11;
-  co.speeds_kt = {0.0};
-  co.axes = {"lateral", "longitudinal"};
-  co.sample_hz = 25.0;
+  const auto co = hover_case("none", 11, {"lateral", "longitudinal"});
   const auto files = fidelity::make_case(tmp("turbulent_case"), tmp("turbulent_truth.json"), co);
   ASSERT_EQ(files.size(), 2u);
   for (const auto& f : files) {
@@ -223,12 +228,7 @@ TEST(FidelityVerdict, SwitchThatChangesNothingIsNotRefitted) {
 // 2.6 ms by which the linear reconstruction of the 25 Hz control samples lags these cases' inputs: see
 // FidelityCase.StartTimeMovesOnlyTheInputAndSetsTheReconstructionLag).
 TEST(FidelityReplay, DelayLikelihoodPeaksAtTheRecordedDelay) {
-  fidelity::CaseOptions co;
-  co.effect = "delay";
-  co.seed = 1;
-  co.speeds_kt = {0.0};
-  co.axes = {"lateral", "longitudinal"};
-  co.sample_hz = 25.0;
+  const auto co = hover_case("delay", 1, {"lateral", "longitudinal"});
   const std::string truth_path = tmp("delay_case_truth.json");
   const auto files = fidelity::make_case(tmp("delay_case"), truth_path, co);
   ASSERT_EQ(files.size(), 2u);
@@ -277,12 +277,7 @@ TEST(FidelityReplay, DelayLikelihoodPeaksAtTheRecordedDelay) {
 // the noise and turbulence draws, and so every sample before the input starts, stay the same.
 TEST(FidelityCase, StartTimeMovesOnlyTheInputAndSetsTheReconstructionLag) {
   auto make = [](double start_s) {
-    fidelity::CaseOptions co;
-    co.effect = "none";
-    co.seed = 3;
-    co.speeds_kt = {0.0};
-    co.axes = {"lateral"};
-    co.sample_hz = 25.0;
+    auto co = hover_case("none", 3, {"lateral"});
     co.start_s = start_s;
     const std::string tag = "start_" + std::to_string(static_cast<int>(std::lround(start_s * 1000)));
     const auto files = fidelity::make_case(tmp(tag), tmp(tag + "_truth.json"), co);
@@ -437,4 +432,83 @@ TEST(FidelityVerdict, ConfirmedEffectTakesTheConfirmationsEstimates) {
             std::string::npos) << j;
   // The candidate table keeps the first analysis's fit.
   EXPECT_NE(j.find("\"parameters\": {\"scale\": 0.7}"), std::string::npos) << j;
+}
+
+// The data system's anti-alias filter is the 4-pole Butterworth it says: gain 1 / sqrt(1 + (f / fc)^8) (the held
+// input's sinc droop, under 1 % at 16.9 Hz and a 4 ms step, allowed for), so at 5 Hz the CH-124's 5/rev (16.9 Hz)
+// is passed at 0.8 %; a ramp comes out late by exactly low_frequency_delay_s (a unit-gain filter's ramp lag is its
+// DC group delay); and shift() moves the filter as if its whole past input had been offset, so a constant input
+// moved by dy gives an output moved by dy at once, with no transient.
+TEST(FidelityDataSystem, AntiAliasFilterIsAButterworthWithItsDelay) {
+  const double dt = 0.004, fc = 5.0;
+  for (double f : {1.0, 2.6, 5.0, 8.1, 16.9}) {
+    fidelity::AntiAliasFilter a(fc, dt);
+    a.start(0.0);
+    double peak = 0;
+    for (int k = 0; k < static_cast<int>(6.0 / dt); ++k) {
+      const double y = a.step(std::sin(2 * M_PI * f * (k + 0.5) * dt));  // the held input's mid-step value
+      if (k * dt > 3.0) peak = std::max(peak, std::abs(y));
+    }
+    const double x = M_PI * f * dt, droop = std::sin(x) / x;
+    const double expected = droop / std::sqrt(1.0 + std::pow(f / fc, 8));
+    EXPECT_NEAR(peak / expected, 1.0, 0.01) << f << " Hz: " << peak << " against " << expected;
+  }
+  fidelity::AntiAliasFilter r(fc, dt);
+  r.start(0.0);
+  double y = 0;
+  const int n = static_cast<int>(3.0 / dt);
+  for (int k = 0; k < n; ++k) y = r.step(k * dt);  // input k dt held over step k; output at (k + 1) dt
+  const double lag_s = n * dt - y;
+  EXPECT_NEAR(lag_s, fidelity::AntiAliasFilter::low_frequency_delay_s(fc, dt), 1e-9);
+  EXPECT_NEAR(lag_s, 2.613 / (2 * M_PI * fc) + 0.5 * dt, 1e-4);
+  fidelity::AntiAliasFilter s(fc, dt);
+  s.start(1.0);
+  s.shift(0.25);
+  for (int k = 0; k < 50; ++k) EXPECT_NEAR(s.step(1.25), 1.25, 1e-12);
+}
+
+// A case recorded through the anti-alias filter (fidelity-case --antialias-hz) and replayed with the same filter
+// (ReplayOptions::antialias_hz; each reset state read later by the filter's delay) at the truth's delay, against
+// the same case (same seed: the same truth, mass or inertia error and noise; no turbulence) recorded and replayed
+// unfiltered. Replayed without the filter, the filtered recording fits worse: the filter's 85 ms delay is missing
+// from the model. Replayed with it, at least 80 % of that
+// excess cost (sum of NRMS^2, the body states and the accelerometers apart) must go. Measured: states 0.3091 raw,
+// 0.2968 matched, 0.3407 unmatched; accelerometers 0.2769, 0.2871, 0.5567 (the excess falls by 137 % and 96 %).
+TEST(FidelityReplay, AntiAliasedRecordingIsReproducedByTheFilteredReplay) {
+  const auto ac = flight::load_aircraft(flight::resolve_aircraft_path("ch124"));
+  auto make = [&](double aa_hz) {
+    auto co = hover_case("none", 21, {"lateral"});
+    co.antialias_hz = aa_hz;
+    co.turbulence_mps = 0.0;
+    const std::string tag = "aa_" + std::to_string(static_cast<int>(aa_hz));
+    const auto files = fidelity::make_case(tmp(tag), tmp(tag + "_truth.json"), co);
+    EXPECT_EQ(files.size(), 1u);
+    return fidelity::prepare_manoeuvre(fidelity::import_recording(files.at(0)), -1.0);
+  };
+  const auto raw = make(0.0), filtered = make(5.0);
+  std::ifstream truth_file(tmp("aa_0_truth.json"));
+  const std::string truth((std::istreambuf_iterator<char>(truth_file)), std::istreambuf_iterator<char>());
+  const auto at = truth.find("\"delay_s\": ");
+  ASSERT_NE(at, std::string::npos);
+  const double delay_s = std::stod(truth.substr(at + 11));
+  const auto tr = flight::trim(ac, flight::TrimCondition{});
+  ASSERT_TRUE(tr.converged);
+  auto cost = [&](const fidelity::Manoeuvre& m, double replay_aa_hz, bool accelerometers) {
+    auto ro = fidelity::segmented_replay(1.0);
+    ro.antialias_hz = replay_aa_hz;
+    ro.reset_delay_s = delay_s;
+    const auto s = fidelity::replay(ac, m, ro, &tr);
+    EXPECT_TRUE(s.ok) << s.why;
+    double j = 0;
+    for (const auto& x : fidelity::time_metrics(m, s, delay_s))
+      if ((x.channel.find("mps2") != std::string::npos) == accelerometers) j += x.nrms * x.nrms;
+    return j;
+  };
+  for (bool acc : {false, true}) {
+    const double j_raw = cost(raw, 0.0, acc), j_matched = cost(filtered, 5.0, acc), j_unmatched = cost(filtered, 0.0, acc);
+    std::printf("%s: sum NRMS^2 unfiltered %.4f, filtered and replayed filtered %.4f, replayed unfiltered %.4f\n",
+                acc ? "accelerometers" : "states", j_raw, j_matched, j_unmatched);
+    EXPECT_GT(j_unmatched, j_raw);
+    EXPECT_LE(j_matched - j_raw, 0.2 * (j_unmatched - j_raw));
+  }
 }

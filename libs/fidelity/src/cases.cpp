@@ -126,6 +126,9 @@ std::vector<std::string> make_case(const std::string& dir, const std::string& tr
         for (const auto& sn : kSensors)
           for (const auto& ch : all)
             if (std::string(sn.channel) == ch.name) get.push_back(&ch);
+        // The data system's anti-alias filter on every response channel, at the model's step, before sampling.
+        std::vector<AntiAliasFilter> aaf;
+        if (opt.antialias_hz > 0) aaf.assign(get.size(), AntiAliasFilter(opt.antialias_hz, dt));
         while (model.time_s() < dur + 0.1) {
           const flight::PilotControls u = in.at(model.time_s(), tr.controls);
           for (int i = 0; i < 3; ++i) gust[i] = a * gust[i] + bq * gauss();  // Gauss-Markov gusts (light turbulence)
@@ -134,13 +137,23 @@ std::vector<std::string> make_case(const std::string& dir, const std::string& tr
           ts.push_back(model.time_s());
           model.step(u);
           if (!model.state().allFinite()) throw std::runtime_error("truth run diverged: " + spec);
-          for (std::size_t j = 0; j < get.size(); ++j) ys[j].push_back(get[j]->get(model.outputs()));
+          for (std::size_t j = 0; j < get.size(); ++j) {
+            double y = get[j]->get(model.outputs());
+            if (!aaf.empty()) {
+              if (ys[j].empty()) aaf[j].start(y);
+              y = aaf[j].step(y);
+            }
+            ys[j].push_back(y);
+          }
         }
         char name[128];
         std::snprintf(name, sizeof name, "rec_%03.0fkt_%s_%s.csv", v_kt, axis.c_str(), man.c_str());
         const std::string file = dir + "/" + name;
         std::ofstream f(file);
         f << "# concealed-effect case (rotorsim fidelity-case); truth in a separate file\n";
+        if (opt.antialias_hz > 0)
+          f << "# data system: every response channel through a 4-pole Butterworth anti-alias low-pass, -3 dB at "
+            << num(opt.antialias_hz) << " Hz, before sampling (rotorsim fidelity --antialias-hz " << num(opt.antialias_hz) << ")\n";
         f << "t_s,collective_pct,lateral_pct,longitudinal_pct,pedal_pct";
         for (const auto& sn : kSensors) f << "," << sn.channel;
         f << "\n";

@@ -1,5 +1,6 @@
 // Replay of recorded controls through the model from its trim, and the time-domain metrics.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <tuple>
@@ -197,6 +198,16 @@ SimRun replay(const flight::AircraftParams& aircraft, const Manoeuvre& m, const 
   // T_j - delay, from the state recorded at T_j. (Resetting at T_j instead moves a sample from just after one
   // reset to just before the next each time the delay crosses a multiple of the sample interval: a sawtooth in
   // the likelihood that pulled the fitted delay below those multiples, e.g. 35 ms for a 40 ms truth.)
+  // The recording's anti-alias filter on the model's outputs; each reset state is read from the recording later by
+  // the filter's low-frequency delay, since the recorded value at T is the filtered state of about T - that delay.
+  std::vector<AntiAliasFilter> aaf;
+  double reset_read_lag_s = 0.0;
+  std::vector<std::array<double, 3>> raw_prev(get.size());  // each channel's last three unfiltered outputs
+  if (opt.antialias_hz > 0) {
+    aaf.assign(get.size(), AntiAliasFilter(opt.antialias_hz, model.dt_s()));
+    reset_read_lag_s = AntiAliasFilter::low_frequency_delay_s(opt.antialias_hz, model.dt_s());
+  }
+  bool reset_this_step = false;
   const bool articulated = aircraft.main_rotor.hub == flight::HubType::articulated;
   const int n_blades = aircraft.main_rotor.blade_count;
   double next_reset_s = t.front() + opt.segment_s;  // T_j, recording time
@@ -214,7 +225,7 @@ SimRun replay(const flight::AircraftParams& aircraft, const Manoeuvre& m, const 
       x_reset = model.state();
       Eigen::Vector3d euler = flight::euler_from_quaternion(x_reset.data());
       for (const auto& r : resets) {
-        const double v = r.trim + r.scale * (reset_value(t, *r.rec, tr + opt.reset_delay_s, opt.reset_window_samples, opt.reset_fit_degree) - r.rec_ref) +
+        const double v = r.trim + r.scale * (reset_value(t, *r.rec, tr + opt.reset_delay_s + reset_read_lag_s, opt.reset_window_samples, opt.reset_fit_degree) - r.rec_ref) +
                          (offset ? opt.reset_offset[r.slot] : 0.0);
         if (r.index == kEuler) euler.x() = v;
         else if (r.index == kEuler + 1) euler.y() = v;
@@ -237,16 +248,33 @@ SimRun replay(const flight::AircraftParams& aircraft, const Manoeuvre& m, const 
         for (int k = 0; k < 3; ++k) x_reset[v + k] += opt.reset_offset[17 + k];
       }
       model.set_state(x_reset);
+      reset_this_step = true;
     }
     for (int i = 0; i < 4; ++i)
-      if (urec[i]) *uc[i] = std::clamp(*uc[i] + interp(t, *urec[i], tr) - u0[i], 0.0, 100.0);
+      if (urec[i]) *uc[i] = std::clamp(*uc[i] + interp(t, *urec[i], tr + opt.control_advance_s) - u0[i], 0.0, 100.0);
     model.step(u);
     if (!model.state().allFinite()) {
       s.why = "model diverged at t = " + std::to_string(model.time_s()) + " s";
       return s;
     }
     s.t_s.push_back(t.front() + model.time_s());
-    for (std::size_t j = 0; j < get.size(); ++j) col[j]->push_back(get[j]->get(model.outputs()));
+    for (std::size_t j = 0; j < get.size(); ++j) {
+      double y = get[j]->get(model.outputs());
+      if (!aaf.empty()) {
+        auto& h = raw_prev[j];
+        if (k == 0) {
+          aaf[j].start(y), h = {y, y, y};
+        } else if (reset_this_step && k >= 3) {
+          // The reset's jump in this output: its value against the cubic extrapolation of the last three (the
+          // model's trajectory without the reset), so the filter sees the corrected history, not a step.
+          aaf[j].shift(y - (3.0 * h[0] - 3.0 * h[1] + h[2]));
+        }
+        h = {y, h[0], h[1]};
+        y = aaf[j].step(y);
+      }
+      col[j]->push_back(y);
+    }
+    reset_this_step = false;
   }
   for (std::size_t j = 0; j < get.size(); ++j) s.trim_value[m.outputs[j]] = col[j]->front();
   s.ok = true;

@@ -197,6 +197,11 @@ if keys:
       << " s (read at t + delay); residuals are the response within each segment.";
   else
     r << "one open-loop replay from the trim.";
+  if (opt.replay.antialias_hz > 0)
+    r << " The recording's anti-alias filter (4-pole Butterworth, -3 dB at " << jnum(opt.replay.antialias_hz)
+      << " Hz) is applied to the model's outputs too.";
+  if (opt.replay.control_advance_s != 0)
+    r << " Controls applied " << jnum(1e3 * opt.replay.control_advance_s) << " ms ahead of their time stamps (a known control lag).";
   r << " Null model (no new physics): " << v.null_model;
   if (v.confirmation.named) r << " (the confirmation's; the first analysis's, in the candidate table: " << v.confirmation.first_null_model << ")";
   r << ".\n\n## Summary\n\n";

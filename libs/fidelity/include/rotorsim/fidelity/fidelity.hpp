@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "rotorsim/flight/aircraft.hpp"
+#include "rotorsim/math/lti.hpp"
 #include "rotorsim/flight/trim.hpp"
 
 namespace rotorsim::fidelity {
@@ -60,6 +61,34 @@ struct Manoeuvre {
 };
 Manoeuvre prepare_manoeuvre(FlightData data, double trim_speed_kt /* < 0: from the recording */);
 
+// ---------------------------------------------------------------- data system
+/// The flight-test data system's anti-alias filter on one response channel: a 4-pole Butterworth low-pass (two
+/// second-order sections, damping cos(3 pi / 8) and cos(pi / 8)), run at the model's step before the channel is
+/// sampled. fidelity-case applies it to the truth and the replay applies the same filter to the model, so the
+/// rotor's N/rev vibration (the CH-124's 5/rev is 16.9 Hz; at 25 Hz it folds to 8.1 Hz) is removed before it can
+/// fold into the recorded band. States [y1, y1'/wc, y2, y2'/wc], so a constant input c is the state [c 0 c 0].
+class AntiAliasFilter {
+ public:
+  AntiAliasFilter() = default;
+  AntiAliasFilter(double cutoff_hz, double dt_s);
+  /// Steady state at input y (as if y had been held for ever).
+  void start(double y) { f_.set_state(math::DiscreteLti<4>::Vec(y, 0.0, y, 0.0)); }
+  /// As if the whole input history had been dy higher (linearity and unit DC gain): a multiple-shooting reset
+  /// moves the model's output by dy without the data system having seen a step.
+  void shift(double dy) { f_.set_state(f_.state() + math::DiscreteLti<4>::Vec(dy, 0.0, dy, 0.0)); }
+  /// One step with input y held over it; the filtered output at the step's end.
+  double step(double y) {
+    f_.step(y);
+    return f_.state()[2];
+  }
+  /// The filter's low-frequency delay: its group delay at DC, 2 (zeta_1 + zeta_2) / wc, plus the half step of
+  /// the held input. Well inside the pass band the filter is this delay to within a few per cent.
+  static double low_frequency_delay_s(double cutoff_hz, double dt_s);
+
+ private:
+  math::DiscreteLti<4> f_;
+};
+
 /// Simulated outputs at the model's own steps (for interpolation with a delay).
 struct SimRun {
   bool ok = false;
@@ -103,6 +132,15 @@ struct ReplayOptions {
   /// Slots 13-16: the cyclic flap beta_1c, beta_1s (rad) and rates likewise; 17-19: the Pitt-Peters V0, V1, V2 (m/s).
   std::array<double, 20> reset_offset{};
   int reset_offset_parity = -1;
+  /// The recording's anti-alias filter (AntiAliasFilter, -3 dB at this frequency; 0: the recording was sampled
+  /// unfiltered). The replay filters the model's outputs the same way, and reads each reset state from the
+  /// recording later by the filter's low-frequency delay.
+  double antialias_hz = 0.0;
+  /// A known lag of the recorded controls behind the responses' time base (s): the replay applies at recording
+  /// time t the controls recorded at t + control_advance_s. E.g. 2.64 ms for fidelity-case's 3211s, whose steps
+  /// all fall on 25 Hz sample instants, so the linear reconstruction of the sampled controls lags the true input
+  /// (docs/fidelity.md, "The short delay").
+  double control_advance_s = 0.0;
 };
 /// The fidelity fit's default: 1 s multiple-shooting segments (long enough for the initial on- and off-axis
 /// response to a control input to develop, short enough that 0.3 m/s turbulence does not dominate it).
@@ -293,6 +331,9 @@ struct CaseOptions {
   /// linear reconstruction of the sampled controls lag the true input (docs/fidelity.md, "The short delay").
   double start_s = 1.0;
   double height_agl_m = 1000.0;    ///< CG height above the ground of the truth's trim (recorded as h_agl_m)
+  /// The data system's anti-alias filter on every response channel before sampling (AntiAliasFilter, -3 dB at
+  /// this frequency); 0: sampled unfiltered, so the rotor's N/rev vibration folds into the recorded band.
+  double antialias_hz = 0.0;
   /// The model the tool will be given (its --set values): the truth is this model with the effect switched on.
   /// ground_effect needs one without ground effect (main_rotor.effects.ground_effect=false) and a low height.
   std::vector<config::Override> overrides;

@@ -15,13 +15,15 @@
 #include <cstdint>
 #include <string>
 
-#include "rotorsim/motion/lti.hpp"
+#include "rotorsim/math/lti.hpp"
 
 namespace rotorsim::config {
 class Node;
 }
 
 namespace rotorsim::motion {
+
+using math::DiscreteLti;
 
 using Eigen::Matrix3d;
 using Eigen::Vector3d;

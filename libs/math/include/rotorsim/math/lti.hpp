@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <cmath>
 
-namespace rotorsim::motion {
+namespace rotorsim::math {
 
 /// Matrix exponential by scaling and squaring with a Taylor series (small fixed-size matrices).
 template <int N>
@@ -54,4 +54,4 @@ class DiscreteLti {
   Vec B_ = Vec::Zero(), Gamma_ = Vec::Zero(), x_ = Vec::Zero();
 };
 
-}  // namespace rotorsim::motion
+}  // namespace rotorsim::math
