@@ -60,6 +60,8 @@ const char* kCaseUsage = R"(usage: rotorsim fidelity-case --out DIR --truth FILE
   --amplitude-scale K  input amplitudes 3 % cyclic/collective, 4 % pedal, times K (default 1)
   --start-s S          manoeuvre start time, in [0.5, 1.5] s (default 1: every step on a 25 Hz sample instant)
   --height-agl-m H     CG height above the ground of the truth's trim (default 1000; recorded as h_agl_m)
+  --start-jitter       each manoeuvre starts at --start-s plus a random fraction of a sample interval (the
+                       input's phase against the sample clock: its control reconstruction lag varies)
   --antialias-hz F     data-system anti-alias filter on every response channel before sampling: 4-pole
                        Butterworth, -3 dB at F Hz (default 0: sampled unfiltered, N/rev vibration folds in)
   --set KEY=VALUE      the model the tool will be given (repeatable); the truth is it with the effect on.
@@ -156,7 +158,7 @@ int cmd_fidelity(int argc, char** argv) {
 
 int cmd_fidelity_case(int argc, char** argv) {
   Args a(argc, argv, 2, {"--out", "--truth", "--aircraft", "--effect", "--seed", "--speeds-kt", "--manoeuvres", "--axes", "--sample-hz",
-          "--turbulence-mps", "--amplitude-scale", "--start-s", "--height-agl-m", "--antialias-hz", "--set"}, {"--help"});
+          "--turbulence-mps", "--amplitude-scale", "--start-s", "--height-agl-m", "--antialias-hz", "--set"}, {"--help", "--start-jitter"});
   if (a.flag("--help")) {
     std::cout << kCaseUsage;
     return 0;
@@ -174,6 +176,7 @@ int cmd_fidelity_case(int argc, char** argv) {
   o.height_agl_m = a.num_or("--height-agl-m", o.height_agl_m);
   o.start_s = a.num_or("--start-s", o.start_s);
   o.antialias_hz = a.num_or("--antialias-hz", o.antialias_hz);
+  o.start_jitter = a.flag("--start-jitter");
   if (!(o.antialias_hz == 0.0 || (o.antialias_hz >= 0.5 && o.antialias_hz <= 100.0)))
     throw UsageError("--antialias-hz must be 0 (none) or in [0.5, 100] Hz");
   for (const auto& s : a.all("--set")) o.overrides.push_back(rotorsim::config::parse_override(s));

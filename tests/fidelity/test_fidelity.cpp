@@ -512,3 +512,38 @@ TEST(FidelityReplay, AntiAliasedRecordingIsReproducedByTheFilteredReplay) {
     EXPECT_LE(j_matched - j_raw, 0.2 * (j_unmatched - j_raw));
   }
 }
+
+// start_jitter moves each manoeuvre's input start within one sample interval after start_s, differently for each
+// manoeuvre, and changes nothing else: before 1 s (no input yet) the records equal the unjittered case's, and the
+// truth lists the starts.
+TEST(FidelityCase, StartJitterMovesEachInputWithinASampleInterval) {
+  auto make = [](bool jitter) {
+    auto co = hover_case("none", 5, {"lateral", "longitudinal", "collective"});
+    co.start_jitter = jitter;
+    const std::string tag = jitter ? "jitter" : "no_jitter";
+    const auto files = fidelity::make_case(tmp(tag), tmp(tag + "_truth.json"), co);
+    EXPECT_EQ(files.size(), 3u);
+    std::vector<fidelity::FlightData> d;
+    for (const auto& f : files) d.push_back(fidelity::import_recording(f));
+    std::stringstream ts;
+    ts << std::ifstream(tmp(tag + "_truth.json")).rdbuf();
+    const std::string truth = ts.str();
+    const auto at = truth.find("\"input_start_s\": [");
+    EXPECT_NE(at, std::string::npos);
+    std::vector<double> starts;
+    std::stringstream list(truth.substr(at + 18, truth.find(']', at) - at - 18));
+    for (std::string x; std::getline(list, x, ',');) starts.push_back(std::stod(x));
+    return std::make_pair(d, starts);
+  };
+  const auto [plain, plain_starts] = make(false);
+  const auto [jittered, starts] = make(true);
+  ASSERT_EQ(starts.size(), 3u);
+  for (double s : plain_starts) EXPECT_EQ(s, 1.0);
+  for (double s : starts) EXPECT_TRUE(s >= 1.0 && s < 1.04) << s;
+  EXPECT_NE(starts[0], starts[1]);
+  EXPECT_NE(starts[1], starts[2]);
+  for (std::size_t r = 0; r < 3; ++r)
+    for (const auto& [name, y] : plain[r].channels)
+      for (std::size_t i = 0; i < y.size() && plain[r].t_s[i] < 0.999; ++i)
+        ASSERT_EQ(y[i], jittered[r].at(name)[i]) << name << " at " << plain[r].t_s[i];
+}

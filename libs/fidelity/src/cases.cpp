@@ -93,6 +93,8 @@ std::vector<std::string> make_case(const std::string& dir, const std::string& tr
   const flight::AircraftParams truth = flight::load_aircraft(path, o);
 
   std::vector<std::string> files;
+  std::vector<double> starts;  // each manoeuvre's input start time (s), for the truth file
+  std::mt19937_64 rng_start(opt.seed * 15485863ULL + 5);
   const auto& all = flight::recording_channels();
   for (double v_kt : opt.speeds_kt) {
     flight::TrimCondition c;
@@ -104,13 +106,17 @@ std::vector<std::string> make_case(const std::string& dir, const std::string& tr
       for (const auto& man : opt.manoeuvres) {
         std::string spec;
         double dur;
+        // Where the input starts against the data system's sample clock: on a sample instant (start_s), or, with
+        // start_jitter, anywhere within the sample interval after it, as a pilot's input is (its own stream).
+        const double start_s = opt.start_s + (opt.start_jitter ? std::uniform_real_distribution<double>(0.0, 1.0 / opt.sample_hz)(rng_start) : 0.0);
+        starts.push_back(start_s);
         const double amp = opt.amplitude_scale * (axis == "pedal" ? 4.0 : 3.0);
         if (man == "doublet")
-          spec = "doublet:channel=" + axis + ",amplitude_pct=" + num(amp) + ",start_s=" + num(opt.start_s) + ",width_s=0.7,filter_s=0.05", dur = 5.5;
+          spec = "doublet:channel=" + axis + ",amplitude_pct=" + num(amp) + ",start_s=" + num(start_s) + ",width_s=0.7,filter_s=0.05", dur = 5.5;
         else if (man == "3211")
-          spec = "3211:channel=" + axis + ",amplitude_pct=" + num(amp) + ",start_s=" + num(opt.start_s) + ",width_s=0.4,filter_s=0.05", dur = 6.0;
+          spec = "3211:channel=" + axis + ",amplitude_pct=" + num(amp) + ",start_s=" + num(start_s) + ",width_s=0.4,filter_s=0.05", dur = 6.0;
         else if (man == "sweep")
-          spec = "sweep:channel=" + axis + ",amplitude_pct=" + num(0.7 * amp) + ",start_s=" + num(opt.start_s) + ",f0_hz=0.25,f1_hz=1.5,duration_s=10", dur = 11.5;
+          spec = "sweep:channel=" + axis + ",amplitude_pct=" + num(0.7 * amp) + ",start_s=" + num(start_s) + ",f0_hz=0.25,f1_hz=1.5,duration_s=10", dur = 11.5;
         else
           throw std::invalid_argument("unknown manoeuvre '" + man + "' (doublet, 3211, sweep)");
         const flight::InputProgram in = flight::InputProgram::parse(spec);
@@ -189,7 +195,9 @@ std::vector<std::string> make_case(const std::string& dir, const std::string& tr
     << ", \"height_agl_m\": " << num(opt.height_agl_m) << ", \"aircraft\": \"" << opt.aircraft << "\", \"seed\": " << opt.seed << ", \"bias\": {";
   bool first = true;
   for (const auto& [k, b] : bias) t << (first ? "" : ", ") << "\"" << k << "\": " << num(b), first = false;
-  t << "}}\n";
+  t << "}, \"input_start_s\": [";
+  for (std::size_t i = 0; i < starts.size(); ++i) t << (i ? ", " : "") << num(starts[i]);
+  t << "]}\n";
   return files;
 }
 

@@ -330,6 +330,10 @@ struct CaseOptions {
   /// Manoeuvre start time. At 1 s every 3211 and doublet step falls on a 25 Hz sample instant, which makes the
   /// linear reconstruction of the sampled controls lag the true input (docs/fidelity.md, "The short delay").
   double start_s = 1.0;
+  /// Each manoeuvre's input starts at start_s plus a uniform draw within one sample interval (its own random
+  /// stream: the other draws are unchanged), so the controls' reconstruction lag differs from manoeuvre to
+  /// manoeuvre (-1.3..+2.6 ms at 25 Hz, mean about 0) instead of being 2.64 ms in every one.
+  bool start_jitter = false;
   double height_agl_m = 1000.0;    ///< CG height above the ground of the truth's trim (recorded as h_agl_m)
   /// The data system's anti-alias filter on every response channel before sampling (AntiAliasFilter, -3 dB at
   /// this frequency); 0: sampled unfiltered, so the rotor's N/rev vibration folds into the recorded band.
