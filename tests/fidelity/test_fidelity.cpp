@@ -547,3 +547,34 @@ TEST(FidelityCase, StartJitterMovesEachInputWithinASampleInterval) {
       for (std::size_t i = 0; i < y.size() && plain[r].t_s[i] < 0.999; ++i)
         ASSERT_EQ(y[i], jittered[r].at(name)[i]) << name << " at " << plain[r].t_s[i];
 }
+
+// ReplayOptions::control_advance_s: the model's own recording carries in each row the controls applied during the
+// step that ends at its time stamp, one 4 ms step behind (see ReplayOfTheModelsOwnRecordingReproducesIt). The
+// replay must reproduce the recording best when told exactly that lag: the accelerations' NRMS (they show it most)
+// lowest at one step among advances of 0, 0.5, 1.5 and 2 steps, and a lead of the wrong sign worse than none.
+// Measured: 0.2230 at 0, 0.1833 at 0.5 step, 0.1691 at 1, 0.1885 at 1.5, 0.2313 at 2, 0.3395 at -1 (the rest at one
+// step: the unfiltered 3211's control jumps, which the row-to-row interpolation spreads over a step).
+TEST(FidelityReplay, ControlAdvanceRemovesAKnownControlLag) {
+  const auto own = own_recording("3211:channel=lateral,amplitude_pct=3,start_s=1,width_s=0.4", "self_advance.csv");
+  ASSERT_TRUE(own.tr.converged);
+  const auto m = fidelity::prepare_manoeuvre(fidelity::import_recording(own.file), 0.0);
+  auto acc_nrms = [&](double advance_s) {
+    fidelity::ReplayOptions ro;
+    ro.control_advance_s = advance_s;
+    const auto s = fidelity::replay(own.ac, m, ro, &own.tr);
+    EXPECT_TRUE(s.ok) << s.why;
+    double j = 0;
+    for (const auto& x : fidelity::time_metrics(m, s, 0.0))
+      if (x.channel.find("mps2") != std::string::npos) j += x.nrms * x.nrms;
+    return std::sqrt(j);
+  };
+  const double dt = flight::FlightModel(own.ac).dt_s();
+  const double told = acc_nrms(dt);
+  std::printf("accelerometer NRMS at one step's advance: %.4f\n", told);
+  for (double f : {0.0, 0.5, 1.5, 2.0}) {
+    const double other = acc_nrms(f * dt);
+    std::printf("  at %.1f steps: %.4f\n", f, other);
+    EXPECT_LT(told, other) << f << " steps";
+  }
+  EXPECT_GT(acc_nrms(-dt), acc_nrms(0.0));
+}
