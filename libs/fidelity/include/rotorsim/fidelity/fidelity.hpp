@@ -65,8 +65,8 @@ Manoeuvre prepare_manoeuvre(FlightData data, double trim_speed_kt /* < 0: from t
 /// The flight-test data system's anti-alias filter on one response channel: a 4-pole Butterworth low-pass (two
 /// second-order sections, damping cos(3 pi / 8) and cos(pi / 8)), run at the model's step before the channel is
 /// sampled. fidelity-case applies it to the truth and the replay applies the same filter to the model, so the
-/// rotor's N/rev vibration (the CH-124's 5/rev is 16.9 Hz; at 25 Hz it folds to 8.1 Hz) is removed before it can
-/// fold into the recorded band. States [y1, y1'/wc, y2, y2'/wc], so a constant input c is the state [c 0 c 0].
+/// rotor's N/rev vibration is removed before it can fold into the recorded band (the Bell 206's 2/rev, 13.13 Hz,
+/// folds to 11.87 Hz at 25 Hz; the CH-124's model hardly vibrates: docs/fidelity.md). States [y1, y1'/wc, y2, y2'/wc], so a constant input c is the state [c 0 c 0].
 class AntiAliasFilter {
  public:
   AntiAliasFilter() = default;
