@@ -265,7 +265,7 @@ SimRun replay(const flight::AircraftParams& aircraft, const Manoeuvre& m, const 
         if (k == 0) {
           aaf[j].start(y), h = {y, y, y};
         } else if (reset_this_step && k >= 3) {
-          // The reset's jump in this output: its value against the cubic extrapolation of the last three (the
+          // The reset's jump in this output: its value against the quadratic extrapolation of the last three (the
           // model's trajectory without the reset), so the filter sees the corrected history, not a step.
           aaf[j].shift(y - (3.0 * h[0] - 3.0 * h[1] + h[2]));
         }
