@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <thread>
 
 #include "cli.hpp"
 #include "rotorsim/config/node.hpp"
@@ -30,7 +31,8 @@ const char* kFidelityUsage = R"(usage: rotorsim fidelity --aircraft NAME|FILE --
   --reset-window H     half-width of that fit in samples (default 2.5 linear, 3.5 quadratic; <= 1: interpolated)
   --nuisance-start S   where each physical candidate's mass and inertia scales start: own (default; each
                        nuisance's own fit) or joint (the joint mass+inertia fit)
-  --threads N          1 (default) or 2 worker threads (results identical to 1; test FidelityThreads)
+  --threads N          1 or 2 worker threads (default 2 where the machine has two cores; results identical to 1;
+                       test FidelityThreads)
   --no-gust-estimate   do not estimate a constant gust per segment (turbulence left in the residuals)
   --no-reset-error-estimate  do not estimate each segment's initial-state errors (body states, rotor speed, cyclic lag)
   --reset-error-groups N     which initial states to estimate (bits: 1 body states and rotor speed, 2 cyclic lag,
@@ -123,7 +125,9 @@ int cmd_fidelity(int argc, char** argv) {
   }
   opt.confirm_below_margin = !a.flag("--no-confirm");
   opt.refit_switch_nuisances = !a.flag("--no-refit-switch");
-  opt.threads = std::clamp(static_cast<int>(a.num_or("--threads", 1)), 1, 2);
+  // Both cores by default: one recording is how a user runs the tool, and the verdict does not depend on it.
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  opt.threads = std::clamp(static_cast<int>(a.num_or("--threads", std::min(cores, 2))), 1, 2);
   std::vector<std::string> files;
   for (const auto& r : split(a.str("--recording"))) {
     if (std::filesystem::is_directory(r)) {
