@@ -57,6 +57,10 @@ fidelity::CaseOptions ci_case(const std::string& effect, unsigned seed) {
   o.manoeuvres = {"3211"};
   o.sample_hz = 25.0;  // the rate the BIC margin was calibrated at (docs/fidelity.md: at 50 Hz it does not hold)
   o.amplitude_scale = 2.0;  // the scoreboard's design of record (docs/fidelity.md, "Control amplitude x2")
+  // Each input starts a random fraction of a sample interval late, as a pilot's inputs fall against a data system's
+  // clock; with every step on a sample instant the control reconstruction errs alike in every manoeuvre and fresh
+  // null cases named blade flex (docs/fidelity.md, "The input's phase against the sample clock").
+  o.start_jitter = true;
   if (effect == "ground_effect") {
     // The tool is given a model without ground effect, and the case is flown in it (hub about 0.6 R above the ground).
     o.overrides = {{"main_rotor.effects.ground_effect", "false"}};
@@ -208,11 +212,12 @@ TEST(FidelityBlind, PureDelayIsAttributedToDelay) {
   EXPECT_NEAR(s.verdict.delay_s, s.truth.delay_s, 0.010);
 }
 
-// Measured at control amplitude x2 (docs/fidelity.md, "Blind set in ctest"): wake distortion named, k_re 1.193 vs
-// true 1.193; aero lag named, 39.03 vs 40.00 deg; lag damper named, 0.511 vs 0.532; engine named, 22.97 vs 23.49
-// rad/s; rigging named, -7.73 vs -8.40 deg; ground effect (flown at 4 m, the tool's model without it) named, a BIC
-// gain of 111 over the mass nuisance. Blade flex: not named and not visible: its own fit changes the cost by -0.10 %
-// and its BIC is 0.5 above the null model's (flexible blades of the stiff CH-124 barely show in hover 3211s).
+// Measured at control amplitude x2 with start jitter (docs/fidelity.md, "Blind set in ctest"): wake distortion
+// named, k_re 1.151 vs true 1.193; aero lag named, 38.80 vs 40.00 deg; lag damper named, 0.500 vs 0.532; engine
+// named, 22.97 vs 23.49 rad/s; rigging named, -7.70 vs -8.40 deg; ground effect (flown at 4 m, the tool's model
+// without it) named, a BIC gain of 287 over the mass nuisance. Blade flex: not named and not visible: its own fit
+// changes the cost by -0.14 % and its BIC gain is 3.6 (confirmed 3.1), short of the margin of 20 (flexible blades
+// of the stiff CH-124 barely show in hover 3211s).
 TEST(FidelityBlind, WakeDistortion) { score_effect_case(run_blind(ci_case("wake_distortion", 103)), true, true); }
 TEST(FidelityBlind, AeroLag) { score_effect_case(run_blind(ci_case("aero_lag", 104)), true, true); }
 TEST(FidelityBlind, LagDamper) { score_effect_case(run_blind(ci_case("lag_damper", 105)), true, true); }
@@ -220,8 +225,8 @@ TEST(FidelityBlind, Engine) { score_effect_case(run_blind(ci_case("engine", 106)
 TEST(FidelityBlind, Rigging) { score_effect_case(run_blind(ci_case("rigging", 107)), true, true); }
 TEST(FidelityBlind, BladeFlex) { score_effect_case(run_blind(ci_case("blade_flex", 108)), false, false, false); }
 // The same concealed switch on the Bell 206, whose softer blades (first elastic flap mode 1.72/rev, symmetric,
-// against the CH-124's 6.37/rev) show in the attitudes: measured on this seed, named with a BIC gain of 1581 at x2
-// (1452 at x1, 217 there with the accelerometer columns removed). Hover and 60 kt: in hover alone the flexible model fits the
+// against the CH-124's 6.37/rev) show in the attitudes: measured on this seed, named with a BIC gain of 1534 at x2
+// with start jitter (1581 without, 1452 at x1, 217 there with the accelerometer columns removed). Hover and 60 kt: in hover alone the flexible model fits the
 // accelerometers worse than the rigid one (docs/fidelity.md, "Hover alone on the Bell 206").
 TEST(FidelityBlind, BladeFlexBell206) {
   auto co = ci_case("blade_flex", 108);
