@@ -461,6 +461,19 @@ Verdict analyse(const std::vector<Manoeuvre>& ms, const FidelityOptions& opt) {
       ++f.evaluations;
       Evaluator::Fit fx = ev.fit_delay(model(x, xn), d0);
       const double d = fx.delay_s, j = fx.nll;
+      if (std::getenv("ROTORSIM_FIDELITY_TRACE_RECORDS")) {
+        // Each record's share of the likelihood at this point (manoeuvre index:channel=n/2 ln mean square), to see
+        // which records pull an estimate.
+        const Records e = ev.residuals(fx.runs, d);
+        std::fprintf(stderr, "records %s x=%g", c.name.c_str(), x.empty() ? 0.0 : x[0]);
+        std::size_t r = 0;
+        for (std::size_t i = 0; i < ms.size(); ++i)
+          for (const auto& ch : ms[i].outputs) {
+            std::fprintf(stderr, " %zu:%s=%.3f", i, ch.c_str(), 0.5 * e[r].size() * std::log(Evaluator::mean_square(e[r]) + 1e-12));
+            ++r;
+          }
+        std::fprintf(stderr, "\n");
+      }
       if (j < best_nll) best_nll = j, best_d = d, f.values = x, f.nuisance_values = xn, runs_best = std::move(fx.runs);
       if (std::getenv("ROTORSIM_FIDELITY_TRACE")) {
         std::fprintf(stderr, "trace %s x=%g", c.name.c_str(), x.empty() ? 0.0 : x[0]);
