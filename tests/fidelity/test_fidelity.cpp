@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "rotorsim/fidelity/fidelity.hpp"
@@ -577,4 +578,43 @@ TEST(FidelityReplay, ControlAdvanceRemovesAKnownControlLag) {
     EXPECT_LT(told, other) << f << " steps";
   }
   EXPECT_GT(acc_nrms(-dt), acc_nrms(0.0));
+}
+
+// The coloured-residual correction of the parameter covariance (Morelli & Klein 1997): with white residuals it is
+// the Cramer-Rao bound M^-1; with AR(1) residuals (coefficient 0.9) and a slow sensitivity (period 200 samples) it
+// inflates the standard deviation by the square root of the residual spectrum's ratio to white noise there,
+// (1 - a^2) / (1 - 2 a cos w + a^2) = 17.4 in variance: a factor 4.2.
+TEST(FidelityUncertainty, ColouredResidualCorrectionIsCramerRaoForWhiteAndInflatesForColoured) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  const std::size_t n_records = 40, len = 400;
+  std::vector<std::vector<std::vector<double>>> sens(1);
+  std::vector<std::vector<double>> white, coloured;
+  std::vector<double> w(n_records, 1.0);  // unit residual variance
+  double m = 0;
+  for (std::size_t r = 0; r < n_records; ++r) {
+    std::vector<double> s(len), ew(len), ec(len);
+    double x = gauss(rng);
+    for (std::size_t k = 0; k < len; ++k) {
+      s[k] = std::sin(2 * M_PI * (k + 37.0 * r) / 200.0);
+      ew[k] = gauss(rng);
+      x = 0.9 * x + std::sqrt(1 - 0.81) * gauss(rng);
+      ec[k] = x;
+      m += s[k] * s[k];
+    }
+    sens[0].push_back(s), white.push_back(ew), coloured.push_back(ec);
+  }
+  const double sigma_cr = 1.0 / std::sqrt(m);
+  const Eigen::MatrixXd cw = fidelity::coloured_residual_covariance(sens, white, w);
+  const Eigen::MatrixXd cc = fidelity::coloured_residual_covariance(sens, coloured, w);
+  ASSERT_EQ(cw.rows(), 1);
+  ASSERT_EQ(cc.rows(), 1);
+  const double ratio_white = std::sqrt(cw(0, 0)) / sigma_cr, ratio_coloured = std::sqrt(cc(0, 0)) / sigma_cr;
+  std::printf("  sigma / Cramer-Rao: white %.3f, AR(1) 0.9 %.3f (expected 1 and 4.2)\n", ratio_white, ratio_coloured);
+  EXPECT_NEAR(ratio_white, 1.0, 0.15);
+  EXPECT_GT(ratio_coloured, 3.3);
+  EXPECT_LT(ratio_coloured, 5.0);
+  // A singular information matrix (a zero sensitivity) gives no covariance rather than a number.
+  std::vector<std::vector<std::vector<double>>> zero(1, std::vector<std::vector<double>>(n_records, std::vector<double>(len, 0.0)));
+  EXPECT_EQ(fidelity::coloured_residual_covariance(zero, white, w).size(), 0);
 }

@@ -770,6 +770,11 @@ Verdict analyse(const std::vector<Manoeuvre>& ms, const FidelityOptions& opt) {
     const Eigen::MatrixXd cov = ldlt.solve(Eigen::MatrixXd::Identity(n, n));
     f.sigma_joint = {std::sqrt(cov(0, 0))};
     for (int i = 1; i < n; ++i) f.correlation_joint[names[i]] = cov(0, i) / std::sqrt(cov(0, 0) * cov(i, i));
+    // The same columns with the residuals' own autocorrelation instead of the effective-sample scaling.
+    std::vector<double> w_record;
+    for (const auto& r : ef) w_record.push_back(1.0 / std::max(1e-12, Evaluator::mean_square(r)));
+    const Eigen::MatrixXd cov_c = coloured_residual_covariance(g, ef, w_record);
+    f.sigma_coloured = {cov_c.size() && cov_c(0, 0) >= 0 ? std::sqrt(cov_c(0, 0)) : INFINITY};
   }
   const Nuisances& final_nu = v.named.empty() ? null_nu : cand_nu;
   for (std::size_t k = 0; k < final_nu.c.size() && k < final_nuisance.size(); ++k)
@@ -850,6 +855,37 @@ Verdict analyse(const std::vector<Manoeuvre>& ms, const FidelityOptions& opt) {
 }
 
 }  // namespace
+
+Eigen::MatrixXd coloured_residual_covariance(const std::vector<Records>& sens, const Records& e,
+                                             const std::vector<double>& w) {
+  const auto n = static_cast<Eigen::Index>(sens.size());
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n, n), b = Eigen::MatrixXd::Zero(n, n);
+  for (std::size_t r = 0; r < e.size() && r < w.size(); ++r) {
+    const std::size_t len = e[r].size();
+    std::vector<double> acf(len, 0.0);  // biased autocorrelation, every lag
+    for (std::size_t lag = 0; lag < len; ++lag) {
+      double s = 0;
+      for (std::size_t k = 0; k + lag < len; ++k) s += e[r][k] * e[r][k + lag];
+      acf[lag] = s / static_cast<double>(len);
+    }
+    Eigen::MatrixXd sr(len, n);
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < len; ++k) sr(static_cast<Eigen::Index>(k), i) = sens[i][r][k];
+    Eigen::MatrixXd rs(len, n);  // R_r S_r, R_r(k, l) = acf[|k - l|]
+    for (std::size_t k = 0; k < len; ++k)
+      for (Eigen::Index i = 0; i < n; ++i) {
+        double s = 0;
+        for (std::size_t l = 0; l < len; ++l) s += acf[k > l ? k - l : l - k] * sr(static_cast<Eigen::Index>(l), i);
+        rs(static_cast<Eigen::Index>(k), i) = s;
+      }
+    m += w[r] * sr.transpose() * sr;
+    b += w[r] * w[r] * sr.transpose() * rs;
+  }
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(m);
+  if (n == 0 || !lu.isInvertible()) return {};
+  const Eigen::MatrixXd mi = lu.inverse();
+  return mi * (0.5 * (b + b.transpose())) * mi;
+}
 
 Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& opt) {
   Verdict v = analyse(ms, opt);

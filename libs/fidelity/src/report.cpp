@@ -51,6 +51,9 @@ std::string verdict_json(const Verdict& v) {
     for (std::size_t k = 0; k < f->candidate.params.size(); ++k)
       s << (k ? ", " : "") << q(f->candidate.params[k].name) << ": "
         << jnum(k < f->sigma_joint.size() ? f->sigma_joint[k] : k < f->sigma.size() ? f->sigma[k] : NAN);
+    s << "}, \"uncertainty_coloured_residuals\": {";
+    for (std::size_t k = 0; k < f->candidate.params.size(); ++k)
+      s << (k ? ", " : "") << q(f->candidate.params[k].name) << ": " << jnum(k < f->sigma_coloured.size() ? f->sigma_coloured[k] : NAN);
     s << "}, \"uncertainty_parameter_alone\": {";
     for (std::size_t k = 0; k < f->candidate.params.size(); ++k)
       s << (k ? ", " : "") << q(f->candidate.params[k].name) << ": " << jnum(k < f->sigma.size() ? f->sigma[k] : NAN);
@@ -218,7 +221,8 @@ if keys:
       f && !f->candidate.params.empty() && !f->sigma_joint.empty()) {
     r << "- " << f->candidate.params[0].name << " = " << jnum(f->values[0]) << ", Cramer-Rao sigma "
       << jnum(f->sigma_joint[0]) << " with the delay and the nuisances free (" << jnum(f->sigma.empty() ? NAN : f->sigma[0])
-      << " with the parameter alone free); correlation with";
+      << " with the parameter alone free; " << jnum(f->sigma_coloured.empty() ? NAN : f->sigma_coloured[0])
+      << " corrected for the residuals' colour, Morelli & Klein 1997: the realistic error bar in turbulence); correlation with";
     bool first = true;
     for (const auto& [who, c] : f->correlation_joint) r << (first ? " " : ", ") << who << " " << jnum(c), first = false;
     r << ".\n";

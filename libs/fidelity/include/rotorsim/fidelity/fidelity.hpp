@@ -221,6 +221,10 @@ struct CandidateFit {
   /// (the square roots of the diagonal of the inverse Fisher matrix; never below `sigma`), and the parameter's
   /// correlation with each of them ("delay_s", "mass", "inertia") from the same matrix.
   std::vector<double> sigma_joint;
+  /// Named effects only: the same joint standard deviations corrected for coloured residuals (Morelli & Klein 1997,
+  /// see coloured_residual_covariance) instead of the effective-sample scaling `sigma_joint` uses. Turbulence leaves
+  /// residuals whose spectrum overlaps the parameter's sensitivity, and then this one is the realistic error bar.
+  std::vector<double> sigma_coloured;
   std::map<std::string, double> correlation_joint;
   std::vector<double> nuisance_values;  ///< the null model's nuisance scales, refitted with it
   double delay_s = 0;
@@ -309,6 +313,16 @@ struct Verdict {
   std::vector<SimRun> baseline_runs, improved_runs;
 };
 Verdict run_fidelity(const std::vector<Manoeuvre>& manoeuvres, const FidelityOptions& opt);
+
+/// Parameter covariance of a weighted least-squares (output-error) fit whose residuals are coloured, after Morelli &
+/// Klein ("Accuracy of aerodynamic model parameters estimated from flight test data", J. Guidance, Control, and
+/// Dynamics 20(1), 1997; SIDPAC m_colores): M^-1 B M^-1 with M = sum_r w_r S_r^T S_r and
+/// B = sum_r w_r^2 S_r^T R_r S_r, R_r the Toeplitz matrix of record r's residual autocorrelation (the biased estimate
+/// over every lag, so R_r is positive semi-definite). For white residuals of variance 1 / w_r it is M^-1, the
+/// Cramer-Rao bound. sens[i][r][k]: d(residual k of record r)/d(parameter i); e[r][k]: the residuals; w[r]: each
+/// record's weight (1 / its residual variance). An empty matrix when M is singular.
+Eigen::MatrixXd coloured_residual_covariance(const std::vector<std::vector<std::vector<double>>>& sens,
+                                             const std::vector<std::vector<double>>& e, const std::vector<double>& w);
 
 /// verdict.json as the issue specifies (plus informative extras).
 std::string verdict_json(const Verdict& v);
