@@ -222,7 +222,7 @@ if keys:
     r << "- " << f->candidate.params[0].name << " = " << jnum(f->values[0]) << ", Cramer-Rao sigma "
       << jnum(f->sigma_joint[0]) << " with the delay and the nuisances free (" << jnum(f->sigma.empty() ? NAN : f->sigma[0])
       << " with the parameter alone free; " << jnum(f->sigma_coloured.empty() ? NAN : f->sigma_coloured[0])
-      << " corrected for the residuals' colour, Morelli & Klein 1997: the realistic error bar in turbulence); correlation with";
+      << " corrected for the residuals' colour, Morelli & Klein 1997); correlation with";
     bool first = true;
     for (const auto& [who, c] : f->correlation_joint) r << (first ? " " : ", ") << who << " " << jnum(c), first = false;
     r << ".\n";

@@ -222,8 +222,9 @@ struct CandidateFit {
   /// correlation with each of them ("delay_s", "mass", "inertia") from the same matrix.
   std::vector<double> sigma_joint;
   /// Named effects only: the same joint standard deviations corrected for coloured residuals (Morelli & Klein 1997,
-  /// see coloured_residual_covariance) instead of the effective-sample scaling `sigma_joint` uses. Turbulence leaves
-  /// residuals whose spectrum overlaps the parameter's sensitivity, and then this one is the realistic error bar.
+  /// see coloured_residual_covariance) instead of the effective-sample scaling `sigma_joint` uses. Neither covers
+  /// what turbulence does to an estimate through the model's own states: on the aero-lag board cases both are
+  /// 2-6 times smaller than the errors (docs/fidelity.md, "Session 22").
   std::vector<double> sigma_coloured;
   std::map<std::string, double> correlation_joint;
   std::vector<double> nuisance_values;  ///< the null model's nuisance scales, refitted with it
