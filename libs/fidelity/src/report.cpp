@@ -42,22 +42,25 @@ std::string verdict_json(const Verdict& v) {
   s << "{\n  \"effects\": [";
   for (std::size_t i = 0; i < v.named.size(); ++i) {
     const CandidateFit* f = named_fit(v, v.named[i]);
-    s << (i ? ", " : "") << "{\"name\": " << q(v.named[i]) << ", \"parameters\": {";
-    for (std::size_t k = 0; k < f->candidate.params.size(); ++k)
-      s << (k ? ", " : "") << q(f->candidate.params[k].name) << ": " << jnum(f->values[k]);
+    // One JSON object {parameter name: value(k)} per map below.
+    const auto param_map = [&](auto value) {
+      s << "{";
+      for (std::size_t k = 0; k < f->candidate.params.size(); ++k)
+        s << (k ? ", " : "") << q(f->candidate.params[k].name) << ": " << jnum(value(k));
+      s << "}";
+    };
+    const auto at = [](const std::vector<double>& x, std::size_t k) { return k < x.size() ? x[k] : NAN; };
+    s << (i ? ", " : "") << "{\"name\": " << q(v.named[i]) << ", \"parameters\": ";
+    param_map([&](std::size_t k) { return f->values[k]; });
     // "uncertainty": the Cramer-Rao sd with the delay and the nuisances free too (the honest one); the
     // parameter-alone sd and the correlations with the delay and nuisances alongside.
-    s << "}, \"uncertainty\": {";
-    for (std::size_t k = 0; k < f->candidate.params.size(); ++k)
-      s << (k ? ", " : "") << q(f->candidate.params[k].name) << ": "
-        << jnum(k < f->sigma_joint.size() ? f->sigma_joint[k] : k < f->sigma.size() ? f->sigma[k] : NAN);
-    s << "}, \"uncertainty_coloured_residuals\": {";
-    for (std::size_t k = 0; k < f->candidate.params.size(); ++k)
-      s << (k ? ", " : "") << q(f->candidate.params[k].name) << ": " << jnum(k < f->sigma_coloured.size() ? f->sigma_coloured[k] : NAN);
-    s << "}, \"uncertainty_parameter_alone\": {";
-    for (std::size_t k = 0; k < f->candidate.params.size(); ++k)
-      s << (k ? ", " : "") << q(f->candidate.params[k].name) << ": " << jnum(k < f->sigma.size() ? f->sigma[k] : NAN);
-    s << "}, \"correlation\": {";
+    s << ", \"uncertainty\": ";
+    param_map([&](std::size_t k) { return k < f->sigma_joint.size() ? f->sigma_joint[k] : at(f->sigma, k); });
+    s << ", \"uncertainty_coloured_residuals\": ";
+    param_map([&](std::size_t k) { return at(f->sigma_coloured, k); });
+    s << ", \"uncertainty_parameter_alone\": ";
+    param_map([&](std::size_t k) { return at(f->sigma, k); });
+    s << ", \"correlation\": {";
     bool first_c = true;
     for (const auto& [who, r] : f->correlation_joint) s << (first_c ? "" : ", ") << q(who) << ": " << jnum(r), first_c = false;
     s << "}}";
