@@ -259,7 +259,8 @@ struct FidelityOptions {
   /// 8 the inflow. Default 1 | 2: the fast flap and inflow states forget their initial error within a few tenths of
   /// a second, and their freedom absorbed the aero lag's signature (ctest case 104: 35.4 deg for 40.0 with them, an
   /// earlier design). On the board's jittered aero-lag recordings 4030-4039 freeing them (15) gave 10 of 10 within
-  /// 3 deg against 8 of 10, nulls still clean; the other rows are not yet rerun with it (docs/fidelity.md, "Session 23").
+  /// 3 deg against 8 of 10, nulls still clean, but CH-124 blade flex named on 1 of its 3 weakest seeds
+  /// (docs/fidelity.md, "Session 23").
   int reset_error_groups = 1 | 2;
   /// Where each physical candidate's nuisances (mass and inertia scales) start: false (default) each nuisance at
   /// its own single fit; true: at the joint mass+inertia fit (the best point of the candidate's nuisance space, so
