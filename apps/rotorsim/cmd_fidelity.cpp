@@ -37,6 +37,8 @@ const char* kFidelityUsage = R"(usage: rotorsim fidelity --aircraft NAME|FILE --
   --no-reset-error-estimate  do not estimate each segment's initial-state errors (body states, rotor speed, cyclic lag)
   --reset-error-groups N     which initial states to estimate (bits: 1 body states and rotor speed, 2 cyclic lag,
                        4 cyclic flap, 8 inflow; default 3)
+  --refine-reset-error-groups N  once an effect with parameters is named, refit its estimate alone with these
+                       groups added to the naming's (default 12: cyclic flap and inflow; 0: no refinement)
   --antialias-hz F     the recording's anti-alias filter: a 4-pole Butterworth low-pass, -3 dB at F Hz, on every
                        response channel before sampling (as fidelity-case --antialias-hz writes); the replay
                        filters the model the same way (default 0: recorded unfiltered)
@@ -82,7 +84,7 @@ std::vector<std::string> split(const std::string& s) {
 int cmd_fidelity(int argc, char** argv) {
   Args a(argc, argv, 2,
          {"--aircraft", "--recording", "--mapping", "--trim-speed-kt", "--height-agl-m", "--candidates", "--out",
-          "--max-evals", "--bic-margin", "--threads", "--segment-s", "--reset-window", "--reset-fit", "--nuisance-start", "--reset-error-groups", "--antialias-hz", "--control-advance-ms", "--set"},
+          "--max-evals", "--bic-margin", "--threads", "--segment-s", "--reset-window", "--reset-fit", "--nuisance-start", "--reset-error-groups", "--refine-reset-error-groups", "--antialias-hz", "--control-advance-ms", "--set"},
          {"--help", "--no-gust-estimate", "--no-reset-error-estimate", "--no-confirm", "--no-refit-switch"});
   if (a.flag("--help")) {
     std::cout << kFidelityUsage;
@@ -122,6 +124,11 @@ int cmd_fidelity(int argc, char** argv) {
     const double g = a.num("--reset-error-groups");
     if (!(g >= 0 && g <= 15 && g == std::floor(g))) throw UsageError("--reset-error-groups must be an integer 0..15 (bits: 1 body states and rotor speed, 2 cyclic lag, 4 cyclic flap, 8 inflow)");
     opt.reset_error_groups = static_cast<int>(g);
+  }
+  if (a.has("--refine-reset-error-groups")) {
+    const double g = a.num("--refine-reset-error-groups");
+    if (!(g >= 0 && g <= 15 && g == std::floor(g))) throw UsageError("--refine-reset-error-groups must be an integer 0..15 (0: no refinement; bits as --reset-error-groups)");
+    opt.refine_reset_error_groups = static_cast<int>(g);
   }
   opt.confirm_below_margin = !a.flag("--no-confirm");
   opt.refit_switch_nuisances = !a.flag("--no-refit-switch");

@@ -405,16 +405,23 @@ TEST(FidelityVerdict, BelowMarginIsWrittenToVerdictJson) {
   EXPECT_NE(j.find("\"confirmation\": null"), std::string::npos) << j;
 }
 
-// A candidate named by the confirmation reports the confirmation's estimates, not its first-analysis fit.
-TEST(FidelityVerdict, ConfirmedEffectTakesTheConfirmationsEstimates) {
+// A verdict naming `effect`, whose ranked fit has its one parameter p at `value`.
+static fidelity::Verdict verdict_naming(const std::string& effect, const fidelity::CandidateParam& p, double value) {
   fidelity::Verdict v;
   fidelity::CandidateFit first;
-  first.candidate.name = "lag_damper";
-  first.candidate.params = {{"scale", 0.3, 3.0, 1.0}};
+  first.candidate.name = effect;
+  first.candidate.params = {p};
   first.fitted = true;
-  first.values = {0.7};
+  first.values = {value};
   v.fits.push_back(first);
-  v.named = {"lag_damper"};
+  v.named = {effect};
+  return v;
+}
+
+// A candidate named by the confirmation reports the confirmation's estimates, not its first-analysis fit.
+TEST(FidelityVerdict, ConfirmedEffectTakesTheConfirmationsEstimates) {
+  fidelity::Verdict v = verdict_naming("lag_damper", {"scale", 0.3, 3.0, 1.0}, 0.7);
+  const fidelity::CandidateFit& first = v.fits.front();
   v.confirmation.candidate = "lag_damper";
   v.confirmation.named = true;
   v.confirmation.reset_error_groups = 2;
@@ -433,6 +440,32 @@ TEST(FidelityVerdict, ConfirmedEffectTakesTheConfirmationsEstimates) {
             std::string::npos) << j;
   // The candidate table keeps the first analysis's fit.
   EXPECT_NE(j.find("\"parameters\": {\"scale\": 0.7}"), std::string::npos) << j;
+}
+
+// A refined effect reports the refinement's estimates, and verdict.json says what the naming had.
+TEST(FidelityVerdict, RefinedEffectTakesTheRefinementsEstimates) {
+  fidelity::Verdict v = verdict_naming("aero_lag", {"lag_deg", 0.0, 60.0, 0.0}, 27.5);
+  v.fits.front().delay_s = 0.02;
+  const fidelity::CandidateFit& first = v.fits.front();
+  v.refinement.candidate = "aero_lag";
+  v.refinement.reset_error_groups = 15;
+  v.refinement.naming_reset_error_groups = 3;
+  v.refinement.naming_fit = first;
+  v.refinement.fit = first;
+  v.refinement.fit.values = {30.25};
+  v.refinement.fit.sigma_joint = {0.75};
+  EXPECT_EQ(fidelity::reported_fit(v, "aero_lag"), &v.refinement.fit);
+  EXPECT_EQ(fidelity::reported_fit(v, "engine"), nullptr);
+  const std::string j = fidelity::verdict_json(v);
+  EXPECT_NE(j.find("{\"name\": \"aero_lag\", \"parameters\": {\"lag_deg\": 30.25}, \"uncertainty\": {\"lag_deg\": 0.75}"),
+            std::string::npos) << j;
+  EXPECT_NE(j.find("\"refinement\": {\"name\": \"aero_lag\", \"reset_error_groups\": 15, \"naming_reset_error_groups\": 3, "
+                   "\"naming_parameters\": {\"lag_deg\": 27.5}, \"naming_delay_s\": 0.02}"),
+            std::string::npos) << j;
+  EXPECT_NE(j.find("\"parameters\": {\"lag_deg\": 27.5}"), std::string::npos) << j;  // the candidate table's
+  v.refinement = {};
+  EXPECT_NE(fidelity::verdict_json(v).find("\"refinement\": null"), std::string::npos);
+  EXPECT_EQ(fidelity::reported_fit(v, "aero_lag"), &v.fits.front());
 }
 
 // The data system's anti-alias filter is the 4-pole Butterworth it says: gain 1 / sqrt(1 + (f / fc)^8) (the held

@@ -166,6 +166,25 @@ void score_effect_case(const Scored& s, bool named_holds, bool parameter_holds, 
     EXPECT_FALSE(parameter_holds) << "a switch has no parameter criterion";
     EXPECT_TRUE(f->values.empty());
   }
+  // A named effect with a parameter is refined (the default refine_reset_error_groups): refitted alone with the
+  // cyclic flap and inflow reset errors added to the naming's, and the verdict reports that estimate.
+  const auto& ref = s.verdict.refinement;
+  if (named && !s.truth.parameter.empty()) {
+    EXPECT_EQ(ref.candidate, s.truth.effect);
+    EXPECT_EQ(ref.reset_error_groups, ref.naming_reset_error_groups | fidelity::FidelityOptions{}.refine_reset_error_groups);
+    EXPECT_EQ(ref.naming_reset_error_groups,
+              s.verdict.confirmation.named ? s.verdict.confirmation.reset_error_groups : fidelity::FidelityOptions{}.reset_error_groups);
+    EXPECT_TRUE(ref.fit.fitted);
+    EXPECT_EQ(fidelity::reported_fit(s.verdict, s.truth.effect), &ref.fit);
+    std::printf("  refined: %s %.4g (naming %.4g), groups %d -> %d\n", s.truth.parameter.c_str(),
+                ref.fit.values.empty() ? NAN : ref.fit.values[0], ref.naming_fit.values.empty() ? NAN : ref.naming_fit.values[0],
+                ref.naming_reset_error_groups, ref.reset_error_groups);
+  } else if (s.verdict.named.empty() || s.truth.parameter.empty()) {
+    EXPECT_NE(ref.candidate, s.truth.effect);  // nothing named, or a switch: nothing of the truth's refined
+  }
+  // The estimate the verdict reports (the refinement's, the confirmation's, or the ranked fit's).
+  if (named) f = fidelity::reported_fit(s.verdict, s.truth.effect);
+  ASSERT_NE(f, nullptr);
   const bool parameter = f->values.size() == 1 && std::abs(f->values[0] - s.truth.value) <= bound_for(s.truth);
   // A named effect's joint Cramer-Rao sigma (delay and nuisances free too) is finite and never below the
   // parameter-alone sigma (a diagonal element of an inverse Fisher matrix bounds 1 / the Fisher diagonal).

@@ -367,8 +367,11 @@ double corr(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 // One analysis: baseline, nuisances, every requested candidate, ranking and words (run_fidelity adds the
-// confirmation of a below-margin candidate).
-Verdict analyse(const std::vector<Manoeuvre>& ms, const FidelityOptions& opt) {
+// confirmation of a below-margin candidate and the refinement of a named one).
+// refine_from (the refinement): the one requested candidate is fitted from these nuisance values (name -> scale)
+// and named whatever its gain; no nuisance-only fit and no null model (nothing is being decided).
+Verdict analyse(const std::vector<Manoeuvre>& ms, const FidelityOptions& opt,
+                const std::map<std::string, double>* refine_from = nullptr) {
   Verdict v;
   const flight::AircraftParams base = flight::load_aircraft(opt.aircraft_path, opt.overrides);
   Evaluator ev{ms, opt, opt.replay, {}, {}, {}};
@@ -616,6 +619,10 @@ Verdict analyse(const std::vector<Manoeuvre>& ms, const FidelityOptions& opt) {
   std::vector<const Candidate*> nuisance_lib;
   for (const Candidate& c : library) {
     if (!c.nuisance || skipped(c)) continue;
+    if (refine_from) {
+      if (!c.params.empty()) nuisance_lib.push_back(&c);
+      continue;
+    }
     CandidateFit f = fit_one(c, {}, e0d);
     f.bic = bic(f.nll, 1 + static_cast<int>(c.params.size()));
     v.fits.push_back(f);
@@ -634,8 +641,11 @@ Verdict analyse(const std::vector<Manoeuvre>& ms, const FidelityOptions& opt) {
       null_bic = f.bic, null_delay = f.delay_s, null_cost = f.cost, null_name = f.candidate.name;
       null_runs = best_runs[f.candidate.name];
     }
+  if (refine_from)
+    for (const Candidate* c : nuisance_lib)
+      if (auto it = refine_from->find(c->name); it != refine_from->end()) null_nu.c.push_back(c), null_nu.x.push_back(it->second);
   Nuisances joint_nu;  // the joint mass+inertia fit, when there is one
-  if (nuisance_lib.size() >= 2) {
+  if (nuisance_lib.size() >= 2 && !refine_from) {
     Nuisances all;
     for (const Candidate* c : nuisance_lib)
       for (const auto& f : v.fits)
@@ -694,7 +704,7 @@ Verdict analyse(const std::vector<Manoeuvre>& ms, const FidelityOptions& opt) {
   v.delay_s = null_delay;
   v.improved_runs = null_runs;
   std::vector<double> final_nuisance = null_nu.x;
-  if (best && best->bic < null_bic - opt.bic_margin) {
+  if (best && (refine_from || best->bic < null_bic - opt.bic_margin)) {
     v.named.push_back(best->candidate.name);
     v.delay_s = best->delay_s;
     v.cost_after = best->cost;
@@ -887,7 +897,25 @@ Eigen::MatrixXd coloured_residual_covariance(const std::vector<Records>& sens, c
   return mi * (0.5 * (b + b.transpose())) * mi;
 }
 
-Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& opt) {
+namespace {
+bool is_bound_line(const std::string& s) { return s.find("on its bound") != std::string::npos; }
+// The words of a verdict that takes a second analysis's numbers: the first's lines except those starting with one
+// of `drop` and the nuisance-bound lines (the second's nuisances are the verdict's), the sentence saying what the
+// second analysis did, then the second's "Named effect" and bound lines.
+std::vector<std::string> second_analysis_summary(const std::vector<std::string>& first, std::initializer_list<const char*> drop,
+                                                 const std::string& sentence, const std::vector<std::string>& second) {
+  std::vector<std::string> words;
+  for (const auto& s : first)
+    if (!is_bound_line(s) && std::none_of(drop.begin(), drop.end(), [&](const char* d) { return s.rfind(d, 0) == 0; }))
+      words.push_back(s);
+  words.push_back(sentence);
+  for (const auto& s : second)
+    if (s.rfind("Named effect", 0) == 0 || is_bound_line(s)) words.push_back(s);
+  return words;
+}
+
+// The naming: the analysis, and the confirmation of a below-margin candidate.
+Verdict name_effect(const std::vector<Manoeuvre>& ms, const FidelityOptions& opt) {
   Verdict v = analyse(ms, opt);
   if (v.below_margin.empty() || !opt.confirm_below_margin || !opt.estimate_reset_errors ||
       !(opt.reset_error_groups & 1))
@@ -925,19 +953,12 @@ Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& op
     return v;
   }
   // Named by the confirmation: its numbers throughout, the first analysis's ranking and correlations kept.
-  std::vector<std::string> words;
-  for (const auto& s : v.summary)
-    if (s.rfind("No new physics", 0) != 0 && s.rfind("Below the margin", 0) != 0 && s.find("on its bound") == std::string::npos)
-      words.push_back(s);  // the bound lines are the confirmation's (its nuisances are the verdict's)
   std::snprintf(buf, sizeof buf,
                 "Confirmed: %s lowered the information criterion by only %.1f (margin %.0f); refitted with the "
                 "body-state reset errors dropped (free per segment, they can take up a slow signature), it lowers it "
                 "by %.1f over the null model (%s) refitted the same way: named.",
                 c.candidate.c_str(), c.first_bic_gain, opt.bic_margin, c.bic_gain, c.null_model.c_str());
-  words.push_back(buf);
-  for (const auto& s : v2.summary)
-    if (s.rfind("Named effect", 0) == 0 || s.find("on its bound") != std::string::npos) words.push_back(s);
-  v2.summary = std::move(words);
+  v2.summary = second_analysis_summary(v.summary, {"No new physics", "Below the margin"}, buf, v2.summary);
   // The plotted and tabulated baseline stays the first analysis's (its replays do not depend on the reset errors).
   v2.baseline = v.baseline;
   v2.baseline_runs = std::move(v.baseline_runs);
@@ -947,6 +968,54 @@ Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& op
   v2.correlation = std::move(v.correlation);
   v2.confirmation = std::move(c);
   return v2;
+}
+}  // namespace
+
+Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& opt) {
+  Verdict v = name_effect(ms, opt);
+  if (v.named.empty() || !opt.estimate_reset_errors) return v;
+  const std::string name = v.named.front();
+  const int naming_groups = v.confirmation.named ? v.confirmation.reset_error_groups : opt.reset_error_groups;
+  const int groups = naming_groups | opt.refine_reset_error_groups;
+  const CandidateFit* named = v.confirmation.named ? &v.confirmation.fit : nullptr;
+  for (const auto& f : v.fits)
+    if (!named && f.candidate.name == name) named = &f;
+  if (groups == naming_groups || !named || named->candidate.params.empty()) return v;
+  // The refinement: the named effect alone, from the naming's nuisances, with the added reset errors (see
+  // refine_reset_error_groups). The whole baseline again (delay, gust and reset basis, effective samples), so the
+  // cost before and after share its residual definition.
+  FidelityOptions o3 = opt;
+  o3.reset_error_groups = groups;
+  o3.confirm_below_margin = false;
+  o3.candidates = {name};
+  for (const auto& [nu, x] : v.nuisance_values) o3.candidates.push_back(nu);
+  Verdict v3 = analyse(ms, o3, &v.nuisance_values);
+  Verdict::Refinement r;
+  r.candidate = name;
+  r.reset_error_groups = groups;
+  r.naming_reset_error_groups = naming_groups;
+  r.naming_fit = *named;
+  for (const auto& f : v3.fits)
+    if (f.candidate.name == name) r.fit = f;
+  if (!r.fit.fitted) return v;
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "Refined: %s's estimate refitted alone with more initial-state errors estimated (reset-error groups "
+                "%d, the naming used %d; 4 the cyclic flap, 8 the inflow): %s %.4g (the naming's %.4g); the costs, "
+                "delay and nuisances below are the refinement's.",
+                name.c_str(), groups, naming_groups, r.fit.candidate.params[0].name.c_str(), r.fit.values[0],
+                r.naming_fit.values[0]);
+  v.summary = second_analysis_summary(v.summary, {"Named effect"}, buf, v3.summary);
+  v.cost_before = v3.cost_before;
+  v.cost_after = v3.cost_after;
+  v.delay_s = v3.delay_s;
+  v.improved_runs = std::move(v3.improved_runs);
+  v.metrics_after = std::move(v3.metrics_after);
+  v.pairs_after = std::move(v3.pairs_after);
+  v.nuisance_values = std::move(v3.nuisance_values);
+  v.nuisance_at_bound = std::move(v3.nuisance_at_bound);
+  v.refinement = std::move(r);
+  return v;
 }
 
 }  // namespace rotorsim::fidelity

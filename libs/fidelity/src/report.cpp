@@ -25,23 +25,21 @@ std::string q(const std::string& s) {
   }
   return o + "\"";
 }
-const CandidateFit* fit_of(const Verdict& v, const std::string& name) {
+}  // namespace
+
+const CandidateFit* reported_fit(const Verdict& v, const std::string& name) {
+  if (v.refinement.candidate == name) return &v.refinement.fit;
+  if (v.confirmation.named && v.confirmation.candidate == name) return &v.confirmation.fit;
   for (const auto& f : v.fits)
     if (f.candidate.name == name) return &f;
   return nullptr;
 }
-// A named effect's estimates: the confirmation's fit when the confirmation named it, else its ranked fit.
-const CandidateFit* named_fit(const Verdict& v, const std::string& name) {
-  if (v.confirmation.named && v.confirmation.candidate == name) return &v.confirmation.fit;
-  return fit_of(v, name);
-}
-}  // namespace
 
 std::string verdict_json(const Verdict& v) {
   std::ostringstream s;
   s << "{\n  \"effects\": [";
   for (std::size_t i = 0; i < v.named.size(); ++i) {
-    const CandidateFit* f = named_fit(v, v.named[i]);
+    const CandidateFit* f = reported_fit(v, v.named[i]);
     // One JSON object {parameter name: value(k)} per map below.
     const auto param_map = [&](auto value) {
       s << "{";
@@ -87,6 +85,15 @@ std::string verdict_json(const Verdict& v) {
       << ", \"first_bic_gain\": " << jnum(v.confirmation.first_bic_gain) << ", \"bic_gain\": " << jnum(v.confirmation.bic_gain)
       << ", \"named\": " << (v.confirmation.named ? "true" : "false") << ", \"null_model\": " << q(v.confirmation.null_model)
       << ", \"first_null_model\": " << q(v.confirmation.first_null_model) << "}";
+  s << ",\n  \"refinement\": ";
+  if (const auto& rf = v.refinement; rf.candidate.empty()) s << "null";
+  else {
+    s << "{\"name\": " << q(rf.candidate) << ", \"reset_error_groups\": " << rf.reset_error_groups
+      << ", \"naming_reset_error_groups\": " << rf.naming_reset_error_groups << ", \"naming_parameters\": {";
+    for (std::size_t k = 0; k < rf.naming_fit.candidate.params.size() && k < rf.naming_fit.values.size(); ++k)
+      s << (k ? ", " : "") << q(rf.naming_fit.candidate.params[k].name) << ": " << jnum(rf.naming_fit.values[k]);
+    s << "}, \"naming_delay_s\": " << jnum(rf.naming_fit.delay_s) << "}";
+  }
   s << ",\n  \"n_effective\": " << jnum(v.n_effective)
     << ",\n  \"candidates\": [";
   for (std::size_t i = 0; i < v.fits.size(); ++i) {
@@ -217,10 +224,14 @@ if keys:
   else r << "**Named effect: " << v.named[0] << "**";
   r << " Cost J_time (mean squared normalised residual) " << jnum(v.cost_before) << " -> " << jnum(v.cost_after)
     << "; delay " << jnum(v.delay_s * 1000) << " ms; effective independent samples " << jnum(v.n_effective) << ".\n\n";
-  if (v.confirmation.named)
+  if (!v.refinement.candidate.empty())
+    r << "Estimate, costs, delay and nuisances are the refinement's (residuals with the reset errors of groups "
+      << v.refinement.reset_error_groups << " removed, before and after alike); the naming and the candidate table below are "
+      << (v.confirmation.named ? "the confirmation's and the first analysis's" : "the first analysis's") << ".\n\n";
+  else if (v.confirmation.named)
     r << "Costs, delay and nuisances are the confirmation's (residuals with only the cyclic-lag reset errors "
          "removed, before and after alike); the candidate table below is the first analysis's.\n\n";
-  if (const CandidateFit* f = v.named.empty() ? nullptr : named_fit(v, v.named[0]);
+  if (const CandidateFit* f = v.named.empty() ? nullptr : reported_fit(v, v.named[0]);
       f && !f->candidate.params.empty() && !f->sigma_joint.empty()) {
     r << "- " << f->candidate.params[0].name << " = " << jnum(f->values[0]) << ", Cramer-Rao sigma "
       << jnum(f->sigma_joint[0]) << " with the delay and the nuisances free (" << jnum(f->sigma.empty() ? NAN : f->sigma[0])
@@ -238,6 +249,16 @@ if keys:
       << " only (the body-state reset errors dropped): BIC gain " << jnum(c.bic_gain) << " over the null model ("
       << c.null_model << "), " << (c.named ? "above the margin: named." : "short of the margin: not named.")
       << " Candidate cost " << jnum(c.fit.cost) << ", delay " << jnum(c.fit.delay_s * 1000) << " ms.\n";
+  }
+  if (const auto& rf = v.refinement; !rf.candidate.empty() && !rf.naming_fit.values.empty() && !rf.fit.values.empty()) {
+    r << "\n## Refinement of the named effect's estimate\n\n" << rf.candidate << " was named with the reset errors of groups "
+      << rf.naming_reset_error_groups << " (bits: 1 body states and rotor speed, 2 cyclic lag, 4 cyclic flap, 8 inflow) at "
+      << rf.naming_fit.candidate.params[0].name << " = " << jnum(rf.naming_fit.values[0]) << " (delay "
+      << jnum(rf.naming_fit.delay_s * 1000) << " ms). Refitted alone, with its nuisances from that fit, with those of groups "
+      << rf.reset_error_groups << ": " << jnum(rf.fit.values[0]) << " (delay " << jnum(rf.fit.delay_s * 1000)
+      << " ms, cost " << jnum(rf.fit.cost) << "). The flap and inflow initial-state errors would take up part of a "
+         "slow signature (blade flex) in the naming; in the estimate they take up the turbulence's imprint on the fast "
+         "states, which otherwise biases it.\n";
   }
   r << "\n## Candidates\n\n| candidate | status | parameter | estimate | CR sigma (parameter alone) | cost | reduction % | BIC | delay ms |\n|---|---|---|---|---|---|---|---|---|\n";
   r << "| baseline (delay only) | fitted | | | | " << jnum(v.baseline.cost) << " | 0 | " << jnum(v.baseline.bic) << " | " << jnum(v.baseline.delay_s * 1000) << " |\n";

@@ -262,6 +262,12 @@ struct FidelityOptions {
   /// 3 deg against 8 of 10, nulls still clean, but CH-124 blade flex named on 1 of its 3 weakest seeds
   /// (docs/fidelity.md, "Session 23").
   int reset_error_groups = 1 | 2;
+  /// The refinement: once an effect with parameters is named, its parameters (with the delay and the nuisances)
+  /// are refitted, that candidate alone, with these reset-error groups added to the ones the naming used
+  /// (default 4 | 8: the cyclic flap and the inflow). The naming cannot afford that freedom (it takes up CH-124
+  /// blade flex), the estimate can: on the board's aero-lag recordings 4030-4039 it gave 10 of 10 within 3 deg
+  /// against 8 of 10 (docs/fidelity.md, "Session 24: the refinement"). 0: no refinement.
+  int refine_reset_error_groups = 4 | 8;
   /// Where each physical candidate's nuisances (mass and inertia scales) start: false (default) each nuisance at
   /// its own single fit; true: at the joint mass+inertia fit (the best point of the candidate's nuisance space, so
   /// the candidate's grid at its neutral value is that fit; docs/fidelity.md, "Rigging seed 7006 and where a candidate's nuisances start").
@@ -306,6 +312,17 @@ struct Verdict {
     std::string first_null_model;  ///< the first analysis's (the candidate table's)
     CandidateFit fit;  ///< the candidate's fit in the confirmation (the named effect's estimates when named)
   } confirmation;
+  /// The refinement of the named effect's estimate (FidelityOptions::refine_reset_error_groups); candidate empty
+  /// when none was run. When run, the named effect's estimates are its fit, and the costs, delay, nuisances and
+  /// improved runs are its analysis's (one residual definition for before and after); the naming and `fits` stay
+  /// the naming analysis's.
+  struct Refinement {
+    std::string candidate;
+    int reset_error_groups = 0;  ///< the reset errors it estimated (the naming's plus the refinement's)
+    int naming_reset_error_groups = 0;
+    CandidateFit naming_fit;     ///< the named effect's fit in the naming analysis (first or confirmation)
+    CandidateFit fit;            ///< the refitted estimate
+  } refinement;
   std::map<std::string, double> nuisance_values;  ///< fitted nuisance scales (mass, inertia) in the final model
   std::vector<std::string> nuisance_at_bound;     ///< nuisances of the final model fitted onto a bound (a symptom)
   std::string null_model = "none";         ///< the no-new-physics model: "none" (delay only), "mass", "inertia" or "mass+inertia"
@@ -317,6 +334,9 @@ struct Verdict {
   std::vector<SimRun> baseline_runs, improved_runs;
 };
 Verdict run_fidelity(const std::vector<Manoeuvre>& manoeuvres, const FidelityOptions& opt);
+/// The fit whose estimates the verdict reports for candidate `name`: the refinement's when it was refined, else
+/// the confirmation's when the confirmation named it, else its ranked fit (nullptr when it was not in the analysis).
+const CandidateFit* reported_fit(const Verdict& v, const std::string& name);
 
 /// Parameter covariance of a weighted least-squares (output-error) fit whose residuals are coloured, after Morelli &
 /// Klein ("Accuracy of aerodynamic model parameters estimated from flight test data", J. Guidance, Control, and
