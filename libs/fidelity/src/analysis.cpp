@@ -977,9 +977,7 @@ Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& op
   const std::string name = v.named.front();
   const int naming_groups = v.confirmation.named ? v.confirmation.reset_error_groups : opt.reset_error_groups;
   const int groups = naming_groups | opt.refine_reset_error_groups;
-  const CandidateFit* named = v.confirmation.named ? &v.confirmation.fit : nullptr;
-  for (const auto& f : v.fits)
-    if (!named && f.candidate.name == name) named = &f;
+  const CandidateFit* named = reported_fit(v, name);  // the naming's (not refined yet)
   if (groups == naming_groups || !named || named->candidate.params.empty()) return v;
   // The refinement: the named effect alone, from the naming's nuisances, with the added reset errors (see
   // refine_reset_error_groups). The whole baseline again (delay, gust and reset basis, effective samples), so the

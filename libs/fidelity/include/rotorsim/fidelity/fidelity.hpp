@@ -265,8 +265,9 @@ struct FidelityOptions {
   /// The refinement: once an effect with parameters is named, its parameters (with the delay and the nuisances)
   /// are refitted, that candidate alone, with these reset-error groups added to the ones the naming used
   /// (default 4 | 8: the cyclic flap and the inflow). The naming cannot afford that freedom (it takes up CH-124
-  /// blade flex), the estimate can: on the board's aero-lag recordings 4030-4039 it gave 10 of 10 within 3 deg
-  /// against 8 of 10 (docs/fidelity.md, "Session 24: the refinement"). 0: no refinement.
+  /// blade flex), the estimate can: on the fresh aero-lag seeds 4050-4059 10 of 10 within 3 deg (RMS 0.86 deg,
+  /// the naming's 1.06), and the naming's misses 4039 and 4049 came within it (docs/fidelity.md, "Session 24").
+  /// 0: no refinement.
   int refine_reset_error_groups = 4 | 8;
   /// Where each physical candidate's nuisances (mass and inertia scales) start: false (default) each nuisance at
   /// its own single fit; true: at the joint mass+inertia fit (the best point of the candidate's nuisance space, so
