@@ -1,4 +1,5 @@
 // rotorsim fidelity / fidelity-case: the fidelity tool's commands (docs/fidelity.md).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -39,6 +40,8 @@ const char* kFidelityUsage = R"(usage: rotorsim fidelity --aircraft NAME|FILE --
                        4 cyclic flap, 8 inflow; default 3)
   --refine-reset-error-groups N  once an effect with parameters is named, refit its estimate alone with these
                        groups added to the naming's (default 12: cyclic flap and inflow; 0: no refinement)
+  --refine-effects LIST  the named effects that get the refinement (default aero_lag; all; none): measured on
+                       the board, it helps aero lag and takes part of a rigging error (docs/fidelity.md, Session 25)
   --antialias-hz F     the recording's anti-alias filter: a 4-pole Butterworth low-pass, -3 dB at F Hz, on every
                        response channel before sampling (as fidelity-case --antialias-hz writes); the replay
                        filters the model the same way (default 0: recorded unfiltered)
@@ -84,7 +87,7 @@ std::vector<std::string> split(const std::string& s) {
 int cmd_fidelity(int argc, char** argv) {
   Args a(argc, argv, 2,
          {"--aircraft", "--recording", "--mapping", "--trim-speed-kt", "--height-agl-m", "--candidates", "--out",
-          "--max-evals", "--bic-margin", "--threads", "--segment-s", "--reset-window", "--reset-fit", "--nuisance-start", "--reset-error-groups", "--refine-reset-error-groups", "--antialias-hz", "--control-advance-ms", "--set"},
+          "--max-evals", "--bic-margin", "--threads", "--segment-s", "--reset-window", "--reset-fit", "--nuisance-start", "--reset-error-groups", "--refine-reset-error-groups", "--refine-effects", "--antialias-hz", "--control-advance-ms", "--set"},
          {"--help", "--no-gust-estimate", "--no-reset-error-estimate", "--no-confirm", "--no-refit-switch"});
   if (a.flag("--help")) {
     std::cout << kFidelityUsage;
@@ -129,6 +132,19 @@ int cmd_fidelity(int argc, char** argv) {
     const double g = a.num("--refine-reset-error-groups");
     if (!(g >= 0 && g <= 15 && g == std::floor(g))) throw UsageError("--refine-reset-error-groups must be an integer 0..15 (0: no refinement; bits as --reset-error-groups)");
     opt.refine_reset_error_groups = static_cast<int>(g);
+  }
+  if (a.has("--refine-effects")) {
+    const std::string list = a.str("--refine-effects");
+    opt.refine_effects = list == "none" ? std::vector<std::string>{} : split(list);
+    const auto lib = fid::candidate_library(opt.aircraft_path, rotorsim::flight::load_aircraft(opt.aircraft_path, opt.overrides));
+    for (const auto& e : opt.refine_effects) {
+      const bool known = e == "all" || std::any_of(lib.begin(), lib.end(), [&](const fid::Candidate& c) {
+                           return c.name == e && !c.nuisance && !c.params.empty();
+                         });
+      if (!known)
+        throw UsageError("--refine-effects: '" + e + "' is not an effect with a parameter (wake_distortion, aero_lag, "
+                         "lag_damper, engine, rigging), 'all' or 'none'");
+    }
   }
   opt.confirm_below_margin = !a.flag("--no-confirm");
   opt.refit_switch_nuisances = !a.flag("--no-refit-switch");

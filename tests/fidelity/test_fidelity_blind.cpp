@@ -166,10 +166,14 @@ void score_effect_case(const Scored& s, bool named_holds, bool parameter_holds, 
     EXPECT_FALSE(parameter_holds) << "a switch has no parameter criterion";
     EXPECT_TRUE(f->values.empty());
   }
-  // A named effect with a parameter is refined (the default refine_reset_error_groups): refitted alone with the
-  // cyclic flap and inflow reset errors added to the naming's, and the verdict reports that estimate.
+  // A named effect with a parameter that the defaults refine (refine_effects: aero lag) is refitted alone with the
+  // cyclic flap and inflow reset errors added to the naming's, and the verdict reports that estimate; any other
+  // named effect keeps the naming's estimate.
   const auto& ref = s.verdict.refinement;
-  if (named && !s.truth.parameter.empty()) {
+  const std::vector<std::string> refined_effects = fidelity::FidelityOptions{}.refine_effects;
+  const bool refined_by_default =
+      std::find(refined_effects.begin(), refined_effects.end(), s.truth.effect) != refined_effects.end();
+  if (named && !s.truth.parameter.empty() && refined_by_default) {
     EXPECT_EQ(ref.candidate, s.truth.effect);
     EXPECT_EQ(ref.reset_error_groups, ref.naming_reset_error_groups | fidelity::FidelityOptions{}.refine_reset_error_groups);
     EXPECT_EQ(ref.naming_reset_error_groups,
@@ -179,8 +183,8 @@ void score_effect_case(const Scored& s, bool named_holds, bool parameter_holds, 
     std::printf("  refined: %s %.4g (naming %.4g), groups %d -> %d\n", s.truth.parameter.c_str(),
                 ref.fit.values.empty() ? NAN : ref.fit.values[0], ref.naming_fit.values.empty() ? NAN : ref.naming_fit.values[0],
                 ref.naming_reset_error_groups, ref.reset_error_groups);
-  } else if (s.verdict.named.empty() || s.truth.parameter.empty()) {
-    EXPECT_NE(ref.candidate, s.truth.effect);  // nothing named, or a switch: nothing of the truth's refined
+  } else if (s.verdict.named.empty() || s.truth.parameter.empty() || !refined_by_default) {
+    EXPECT_NE(ref.candidate, s.truth.effect);  // nothing named, a switch, or not refined by default
   }
   // The estimate the verdict reports (the refinement's, the confirmation's, or the ranked fit's).
   if (named) f = fidelity::reported_fit(s.verdict, s.truth.effect);

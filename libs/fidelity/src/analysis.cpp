@@ -975,6 +975,8 @@ Verdict run_fidelity(const std::vector<Manoeuvre>& ms, const FidelityOptions& op
   Verdict v = name_effect(ms, opt);
   if (v.named.empty() || !opt.estimate_reset_errors) return v;
   const std::string name = v.named.front();
+  const auto& re = opt.refine_effects;
+  if (std::find(re.begin(), re.end(), name) == re.end() && std::find(re.begin(), re.end(), "all") == re.end()) return v;
   const int naming_groups = v.confirmation.named ? v.confirmation.reset_error_groups : opt.reset_error_groups;
   const int groups = naming_groups | opt.refine_reset_error_groups;
   const CandidateFit* named = reported_fit(v, name);  // the naming's (not refined yet)

@@ -267,8 +267,14 @@ struct FidelityOptions {
   /// (default 4 | 8: the cyclic flap and the inflow). The naming cannot afford that freedom (it takes up CH-124
   /// blade flex), the estimate can: on the fresh aero-lag seeds 4050-4059 10 of 10 within 3 deg (RMS 0.86 deg,
   /// the naming's 1.06), and the naming's misses 4039 and 4049 came within it (docs/fidelity.md, "Session 24").
-  /// 0: no refinement.
+  /// 0: no refinement. Only the effects in refine_effects are refined.
   int refine_reset_error_groups = 4 | 8;
+  /// The named effects the refinement applies to ("all": every effect with a parameter). Default aero lag alone,
+  /// the effect it was made for: run on every parameter row of the board, it did not earn its place elsewhere
+  /// (rigging 7031: -4.77 deg for a truth of -6.16, 3.8 sigma off, where the naming had -5.97; the flap
+  /// initial-state errors take up part of a phasing error's flap response; lag damper RMS 2.9 % against the
+  /// naming's 4.3 %, both 10 of 10 within 15 %; docs/fidelity.md, "Session 25").
+  std::vector<std::string> refine_effects = {"aero_lag"};
   /// Where each physical candidate's nuisances (mass and inertia scales) start: false (default) each nuisance at
   /// its own single fit; true: at the joint mass+inertia fit (the best point of the candidate's nuisance space, so
   /// the candidate's grid at its neutral value is that fit; docs/fidelity.md, "Rigging seed 7006 and where a candidate's nuisances start").
